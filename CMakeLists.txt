@@ -1,0 +1,47 @@
+# glossa — articulatory speech synthesis: score → λ commands → FEM tongue → area function → sound.
+cmake_minimum_required(VERSION 3.25)
+project(glossa VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+option(GLOSSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLOSSA_WERROR "Treat warnings as errors" OFF)
+option(GLOSSA_BUILD_TESTS "Build the tests" ON)
+option(GLOSSA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Warnings and sanitizers for every glossa target, through one interface target.
+add_library(glossa_warnings INTERFACE)
+target_compile_options(glossa_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  $<$<BOOL:${GLOSSA_WERROR}>:-Werror>)
+if(GLOSSA_SANITIZE)
+  target_compile_options(glossa_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(glossa_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+# Where the shared reference data lives (a sibling of the repository, see README).
+set(GLOSSA_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "glossa shared/ reference folder")
+
+add_subdirectory(core)
+add_subdirectory(acoustics)
+add_subdirectory(scores)
+add_subdirectory(biomech)
+add_subdirectory(synth)
+add_subdirectory(tools)
+
+if(GLOSSA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

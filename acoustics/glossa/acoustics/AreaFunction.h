@@ -1,0 +1,42 @@
+// AreaFunction: the vocal tract as a chain of cylindrical sections from the glottis to the lips,
+// each with a length and a cross-sectional area (SI inside: metres, square metres).
+// AreaFunctionSequence: such shapes at increasing times; between frames the shape is
+// interpolated (see AreaFunctionSequence::sampleUniform), so frames may differ in section count
+// and length.
+#pragma once
+#include <vector>
+
+namespace glossa::acoustics {
+
+struct AreaFunction {
+    std::vector<double> length_m;  // per section, > 0
+    std::vector<double> area_m2;   // per section, >= 0 (0 = occlusion)
+
+    int sections() const { return static_cast<int>(length_m.size()); }
+    double totalLength_m() const;
+    double lipArea_m2() const { return area_m2.empty() ? 0.0 : area_m2.back(); }
+
+    // A uniform tube (tests, examples).
+    static AreaFunction uniform(int sections, double section_length_m, double area_m2);
+};
+
+// The area of `af` resampled onto `n` equal sections of length totalLength/n: each new section's
+// area is the length-weighted mean of the old areas it overlaps (exact for piecewise-constant
+// tubes whose boundaries fall on the new grid). out must hold n values.
+void resampleUniform(const AreaFunction& af, int n, double* out_area_m2);
+
+struct AreaFunctionSequence {
+    std::vector<double> time_s;         // strictly increasing
+    std::vector<AreaFunction> frames;   // same size as time_s
+
+    bool empty() const { return frames.empty(); }
+    double startTime_s() const { return time_s.front(); }
+    double endTime_s() const { return time_s.back(); }
+    double maxLength_m() const;
+    // Tract length at time t (linear between frames, held outside).
+    double length_m(double t) const;
+    // Frame index i and weight w so that shape(t) = (1-w)·frame[i] + w·frame[i+1].
+    void locate(double t, int& i, double& w) const;
+};
+
+}  // namespace glossa::acoustics

@@ -1,0 +1,42 @@
+// TractAcoustics: the physical constants and loss settings that BOTH acoustic models use —
+// the frequency-domain chain matrices (AreaFunction_to_TransferFunction) and the time-domain
+// Kelly–Lochbaum waveguide (KellyLochbaumTract) — so that the two describe the same physics.
+// SI units. Defaults: ../shared/reference/acoustics.md (Badin & Fant 1984; Maeda 1982; Flanagan 1972).
+#pragma once
+#include <string>
+
+namespace glossa::acoustics {
+
+struct TractAcoustics {
+    double sound_speed_m_s = 350.0;        // c, warm humid air (35 000 cm/s)
+    double air_density_kg_m3 = 1.14;       // ρ (1.14e-3 g/cm³)
+    double air_viscosity_pa_s = 1.86e-5;   // μ (1.86e-4 poise)
+    double heat_ratio = 1.4;               // η = cp/cv
+    // λ/cp: heat conduction over specific heat (5.5e-5 cal/(cm·s·°C) / 0.24 cal/(g·°C)), kg/(m·s)
+    double conduction_over_cp_kg_m_s = 5.5e-5 / 0.24 * 0.1;
+    // Yielding walls, per unit wall area (Maeda 1982): R_w = 1600 dyn·s/cm³, m_w = 1.5 g/cm².
+    double wall_resistance_pa_s_m = 1600.0 * 10.0;  // 1 dyn·s/cm³ = 10 Pa·s/m
+    double wall_mass_kg_m2 = 1.5 * 10.0;            // 1 g/cm² = 10 kg/m²
+
+    bool viscous_thermal_losses = true;
+    bool yielding_walls = true;
+    bool lip_radiation = true;   // false: ideal open end, pressure 0 at the lips
+
+    // The waveguide's viscous/thermal attenuation is frequency-independent: it equals the
+    // chain-matrix loss (R/2Z + G·Z/2 per metre) evaluated at this frequency.
+    double waveguide_loss_reference_hz = 1000.0;
+    // Reflection of the glottal end in the waveguide (1 = closed, the transfer function's
+    // ideal flow source). A real glottis absorbs; < 1 widens bandwidths, barely moves formants.
+    double glottal_reflection = 0.9;
+
+    // Hard walls, no losses, ideal open end, closed glottis: the textbook lossless tube.
+    static TractAcoustics lossless();
+
+    // Throws std::invalid_argument naming the first parameter out of range.
+    void validate() const;
+};
+
+// Area below which a section counts as closed (occlusion) in both models, m².
+inline constexpr double kOcclusionArea_m2 = 1e-9;  // 0.01 mm²
+
+}  // namespace glossa::acoustics

@@ -1,0 +1,1 @@
+# glossa_biomech: the FEM tongue in its vocal tract (issue 4). Not built yet.

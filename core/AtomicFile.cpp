@@ -1,0 +1,39 @@
+#include "glossa/AtomicFile.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace glossa {
+
+AtomicFile::AtomicFile(std::string final_path)
+    : final_(std::move(final_path)),
+      // Same folder as the target so that rename() is atomic; the pid keeps parallel runs apart.
+      temp_(final_ + ".tmp" + std::to_string(::getpid())) {}
+
+AtomicFile::~AtomicFile() {
+    if (!committed_) std::remove(temp_.c_str());
+}
+
+void AtomicFile::commit() {
+    if (std::rename(temp_.c_str(), final_.c_str()) != 0)
+        throw std::runtime_error(final_ + ": cannot write (" + std::strerror(errno) + ")");
+    committed_ = true;
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& text) {
+    AtomicFile f(path);
+    {
+        std::ofstream out(f.temporaryPath(), std::ios::binary);
+        if (!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+        out << text;
+        if (!out.flush()) throw std::runtime_error(path + ": write failed");
+    }
+    f.commit();
+}
+
+}  // namespace glossa

@@ -1,0 +1,28 @@
+// InputError: a problem in a user's input file, located as FILE:LINE.
+// Every reader in glossa throws this; the `glossa` program prints what() as one line on stderr
+// and exits with status 2 (see tools/ExitCodes.h).
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace glossa {
+
+class InputError : public std::runtime_error {
+public:
+    // line = 0 when the problem is with the file as a whole (missing, unreadable, empty).
+    InputError(std::string file, int line, const std::string& problem);
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }
+
+private:
+    std::string file_;
+    int line_;
+};
+
+// A simulation that cannot go on (diverged, inverted element, NaN); names time and place.
+class SimulationError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace glossa

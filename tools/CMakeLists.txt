@@ -1,0 +1,2 @@
+add_executable(glossa glossa.cpp cmd_transfer.cpp)
+target_link_libraries(glossa PRIVATE glossa_acoustics CLI11::CLI11 glossa_warnings)

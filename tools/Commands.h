@@ -1,0 +1,17 @@
+// The `glossa` program's subcommands: each registers itself on the CLI11 app and returns the
+// function that runs it. Exit status: 0 done, 1 a check failed, 2 bad input (one line
+// FILE:LINE: problem on stderr, no output written), 3 the simulation failed.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace glossa::tools {
+
+enum ExitCode { kOk = 0, kCheckFailed = 1, kBadInput = 2, kSimulationFailed = 3 };
+
+using Runner = std::function<int()>;
+Runner addTransferCommand(CLI::App& app);
+Runner addTubeCommand(CLI::App& app);
+Runner addFormantsCommand(CLI::App& app);
+
+}  // namespace glossa::tools

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what glossa needs on Debian 12, only the packages that are missing.
+# Build: compiler, CMake, Eigen, SuiteSparse, SUNDIALS, libsndfile, CLI11, toml++, NLopt,
+#        GoogleTest, Google Benchmark.
+# Checking: Praat (reference formant tracker), sox, espeak-ng, Debian's python3 with numpy/matplotlib
+#        (figures and helper scripts).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libsuitesparse-dev libsundials-dev libsndfile1-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libnlopt-cxx-dev
+  libgtest-dev googletest libbenchmark-dev
+  praat sox espeak-ng python3 python3-numpy python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
