@@ -8,59 +8,85 @@ namespace glossa::acoustics {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+const cplx kJ(0, 1);
+
+// Losses are lumped per T-section; over a long section that misplaces the distributed wall and
+// boundary-layer effects (a 9 cm section with one lumped wall shows spurious resonances), so a
+// lossy section longer than this is split into equal sub-sections (the lossless part is exact
+// at any length and is never split).
+constexpr double kMaxLossySection_m = 0.005;
+
+int subdivisions(double length_m, const TractAcoustics& ac) {
+    const bool lossy = ac.viscous_thermal_losses || ac.yielding_walls;
+    return lossy ? std::max(1, static_cast<int>(std::ceil(length_m / kMaxLossySection_m - 1e-9))) : 1;
+}
 
 // Per-section constants that do not depend on frequency.
 struct SectionConstants {
-    double l, inductance, compliance;  // l [m], L' [kg/m⁴], C' [m⁴·s²/kg]
-    double resistance_per_sqrt_w;      // R'/√ω
-    double conductance_per_sqrt_w;     // G'/√ω
-    double perimeter;                  // S [m]
+    double tau;        // l/c, s
+    double z0;         // ρc/A
+    double r_sqrt_w;   // R/√ω (whole section)
+    double g_sqrt_w;   // G/√ω (whole section)
+    double wall_area;  // S·l, m² (0 without yielding walls)
 };
 
 SectionConstants sectionConstants(double length_m, double area_m2, const TractAcoustics& ac) {
     const double A = std::max(area_m2, kOcclusionArea_m2);
     const double rho = ac.air_density_kg_m3, c = ac.sound_speed_m_s;
+    const double S = 2 * std::sqrt(kPi * A);
     SectionConstants k{};
-    k.l = length_m;
-    k.inductance = rho / A;
-    k.compliance = A / (rho * c * c);
-    k.perimeter = 2 * std::sqrt(kPi * A);
+    k.tau = length_m / c;
+    k.z0 = rho * c / A;
     if (ac.viscous_thermal_losses) {
-        k.resistance_per_sqrt_w = k.perimeter / (A * A) * std::sqrt(rho * ac.air_viscosity_pa_s / 2);
-        k.conductance_per_sqrt_w = k.perimeter * (ac.heat_ratio - 1) / (rho * c * c) *
-                                   std::sqrt(ac.conduction_over_cp_kg_m_s / (2 * rho));
+        k.r_sqrt_w = S * length_m / (A * A) * std::sqrt(rho * ac.air_viscosity_pa_s / 2);
+        k.g_sqrt_w = S * length_m * (ac.heat_ratio - 1) / (rho * c * c) *
+                     std::sqrt(ac.conduction_over_cp_kg_m_s / (2 * rho));
     }
+    if (ac.yielding_walls) k.wall_area = S * length_m;
     return k;
 }
 
-ChainMatrix lineMatrix(const SectionConstants& k, const TractAcoustics& ac, cplx s, cplx sqrt_w) {
-    cplx z = s * k.inductance + k.resistance_per_sqrt_w * sqrt_w;
-    cplx y = s * k.compliance + k.conductance_per_sqrt_w * sqrt_w;
-    if (ac.yielding_walls) y += k.perimeter / (ac.wall_resistance_pa_s_m + s * ac.wall_mass_kg_m2);
-    const cplx x = std::sqrt(z * y) * k.l;  // γl
-    const cplx e = std::exp(x), ei = 1.0 / e;
-    const cplx ch = 0.5 * (e + ei);
-    const cplx sc = (std::abs(x) < 1e-4) ? 1.0 + x * x / 6.0 : 0.5 * (e - ei) / x;  // sinh(x)/x
-    return {ch, z * k.l * sc, y * k.l * sc, ch};
+// Frequency-dependent factors shared by all sections at one s.
+struct FrequencyFactors {
+    cplx s, sqrt_w, wall;  // √ω continued as √(−js); wall = 1/(R_w + s·m_w) or 0
+};
+
+FrequencyFactors frequencyFactors(cplx s, const TractAcoustics& ac) {
+    FrequencyFactors f{s, std::sqrt(-kJ * s), 0.0};
+    if (ac.yielding_walls) f.wall = 1.0 / (ac.wall_resistance_pa_s_m + s * ac.wall_mass_kg_m2);
+    return f;
+}
+
+// tanh(sτ/2) and sinh(sτ): the lossless line's T-section arms.
+ChainMatrix tSection(const SectionConstants& k, const FrequencyFactors& f, cplx tanh_half, cplx sinh_full) {
+    const cplx Z = 2 * k.z0 * tanh_half + k.r_sqrt_w * f.sqrt_w;
+    const cplx Y = sinh_full / k.z0 + k.g_sqrt_w * f.sqrt_w + k.wall_area * f.wall;
+    const cplx zy = Z * Y;
+    const cplx a = 1.0 + 0.5 * zy;
+    return {a, Z * (1.0 + 0.25 * zy), Y, a};
 }
 
 ChainMatrix multiply(const ChainMatrix& p, const ChainMatrix& q) {
     return {p.a * q.a + p.b * q.c, p.a * q.b + p.b * q.d, p.c * q.a + p.d * q.c, p.c * q.b + p.d * q.d};
 }
 
-cplx sqrtOmega(cplx s) { return std::sqrt(cplx(0, -1) * s); }  // √ω continued to complex s
+ChainMatrix sectionAt(const SectionConstants& k, const FrequencyFactors& f) {
+    return tSection(k, f, std::tanh(0.5 * f.s * k.tau), std::sinh(f.s * k.tau));
+}
 
 }  // namespace
 
 ChainMatrix sectionChainMatrix(double length_m, double area_m2, const TractAcoustics& ac, cplx s) {
-    return lineMatrix(sectionConstants(length_m, area_m2, ac), ac, s, sqrtOmega(s));
+    const int parts = subdivisions(length_m, ac);
+    const ChainMatrix one = sectionAt(sectionConstants(length_m / parts, area_m2, ac), frequencyFactors(s, ac));
+    ChainMatrix m = one;
+    for (int p = 1; p < parts; ++p) m = multiply(m, one);
+    return m;
 }
 
 ChainMatrix tractChainMatrix(const AreaFunction& af, const TractAcoustics& ac, cplx s) {
     ChainMatrix m;
-    const cplx sw = sqrtOmega(s);
-    for (int i = 0; i < af.sections(); ++i)
-        m = multiply(m, lineMatrix(sectionConstants(af.length_m[i], af.area_m2[i], ac), ac, s, sw));
+    for (int i = 0; i < af.sections(); ++i) m = multiply(m, sectionChainMatrix(af.length_m[i], af.area_m2[i], ac, s));
     return m;
 }
 
@@ -73,9 +99,20 @@ cplx radiationImpedance(double lip_area_m2, const TractAcoustics& ac, cplx s) {
     return s * L * R / (R + s * L);
 }
 
+// 1/Z_g of the glottal source: the waveguide's glottal reflection r_g relative to the first
+// section, Z_g = Z₀(1 + r_g)/(1 − r_g); r_g = 1 is the ideal (infinite-impedance) flow source.
+static double glottalAdmittance(const AreaFunction& af, const TractAcoustics& ac) {
+    const double r = ac.glottal_reflection;
+    const double z0 = ac.air_density_kg_m3 * ac.sound_speed_m_s / std::max(af.area_m2.front(), kOcclusionArea_m2);
+    return (1 - r) / (z0 * (1 + r));
+}
+
+// U_source/U_lips for a Norton source U_s ‖ Z_g: c·Z_r + d + (a·Z_r + b)/Z_g.
+static cplx denominator(const ChainMatrix& m, cplx zr, double yg) { return m.c * zr + m.d + (m.a * zr + m.b) * yg; }
+
 cplx transferDenominator(const AreaFunction& af, const TractAcoustics& ac, cplx s) {
-    ChainMatrix m = tractChainMatrix(af, ac, s);
-    return m.c * radiationImpedance(af.lipArea_m2(), ac, s) + m.d;
+    return denominator(tractChainMatrix(af, ac, s), radiationImpedance(af.lipArea_m2(), ac, s),
+                       glottalAdmittance(af, ac));
 }
 
 cplx transferFunction(const AreaFunction& af, const TractAcoustics& ac, cplx s) {
@@ -86,17 +123,30 @@ std::vector<double> transferMagnitude_db(const AreaFunction& af, const TractAcou
                                          const std::vector<double>& frequency_hz) {
     const size_t nf = frequency_hz.size();
     std::vector<ChainMatrix> m(nf);
-    std::vector<cplx> s(nf), sw(nf);
+    std::vector<FrequencyFactors> ff(nf);
     std::vector<double> log_scale(nf, 0.0);  // the product is rescaled when it grows (long lossy tracts)
-    for (size_t f = 0; f < nf; ++f) {
-        s[f] = cplx(0, 2 * kPi * frequency_hz[f]);
-        sw[f] = std::sqrt(2 * kPi * frequency_hz[f]);
-    }
+    for (size_t f = 0; f < nf; ++f) ff[f] = frequencyFactors(cplx(0, 2 * kPi * frequency_hz[f]), ac);
+    // tan(ωτ/2) and sin(ωτ) depend only on the section length: computed once per distinct length.
+    std::vector<double> tan_half(nf), sin_full(nf);
+    double cached_tau = -1;
     for (int i = 0; i < af.sections(); ++i) {
-        const SectionConstants k = sectionConstants(af.length_m[i], af.area_m2[i], ac);
+        const int parts = subdivisions(af.length_m[i], ac);
+        const SectionConstants k = sectionConstants(af.length_m[i] / parts, af.area_m2[i], ac);
+        if (k.tau != cached_tau) {
+            for (size_t f = 0; f < nf; ++f) {
+                const double w = 2 * kPi * frequency_hz[f];
+                tan_half[f] = std::tan(0.5 * w * k.tau);
+                sin_full[f] = std::sin(w * k.tau);
+            }
+            cached_tau = k.tau;
+        }
         for (size_t f = 0; f < nf; ++f) {
-            m[f] = multiply(m[f], lineMatrix(k, ac, s[f], sw[f]));
-            const double big = std::max(std::abs(m[f].c), std::abs(m[f].d));
+            const ChainMatrix t = tSection(k, ff[f], cplx(0, tan_half[f]), cplx(0, sin_full[f]));
+            for (int p = 0; p < parts; ++p) m[f] = multiply(m[f], t);
+            const double big = std::max({std::abs(m[f].a.real()) + std::abs(m[f].a.imag()),
+                                         std::abs(m[f].b.real()) + std::abs(m[f].b.imag()),
+                                         std::abs(m[f].c.real()) + std::abs(m[f].c.imag()),
+                                         std::abs(m[f].d.real()) + std::abs(m[f].d.imag())});
             if (big > 1e100) {
                 m[f] = {m[f].a / big, m[f].b / big, m[f].c / big, m[f].d / big};
                 log_scale[f] += std::log10(big);
@@ -104,8 +154,9 @@ std::vector<double> transferMagnitude_db(const AreaFunction& af, const TractAcou
         }
     }
     std::vector<double> out(nf);
+    const double yg = glottalAdmittance(af, ac);
     for (size_t f = 0; f < nf; ++f) {
-        const cplx den = m[f].c * radiationImpedance(af.lipArea_m2(), ac, s[f]) + m[f].d;
+        const cplx den = denominator(m[f], radiationImpedance(af.lipArea_m2(), ac, ff[f].s), yg);
         out[f] = -20 * (std::log10(std::max(std::abs(den), 1e-300)) + log_scale[f]);
     }
     return out;

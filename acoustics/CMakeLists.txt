@@ -6,6 +6,14 @@ add_library(glossa_acoustics
   TractAcoustics.cpp
   AreaFunction_to_TransferFunction.cpp
   AreaFunction_to_Formants.cpp
+  KellyLochbaumTract.cpp
+  LFSource.cpp
+  Resampler.cpp
+  Waveform_io.cpp
+  AreaFunctionSequence_to_Sound.cpp
 )
 target_include_directories(glossa_acoustics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glossa_acoustics PUBLIC glossa_core PRIVATE glossa_warnings)
+target_link_libraries(glossa_acoustics PUBLIC glossa_core PRIVATE glossa_warnings PkgConfig::SNDFILE)
+# Plain complex arithmetic (no C99 Annex G inf/NaN recovery in every multiply, which costs a
+# library call each): the chain-matrix products are the hot loop of the transfer function.
+target_compile_options(glossa_acoustics PRIVATE -fcx-limited-range)

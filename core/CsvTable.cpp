@@ -94,7 +94,7 @@ CsvTable parseCsvTable(std::string_view text, const std::string& name) {
         t.rows.push_back(std::move(row));
         t.row_lines.push_back(line_no);
     }
-    if (t.columns.empty()) throw InputError(name, line_no > 0 ? 1 : 0, "empty file: no header line");
+    if (t.columns.empty()) throw InputError(name, 0, "empty file: no header line");
     return t;
 }
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
         runners[app.get_subcommands({})[before]] = std::move(r);
     };
     add(addTransferCommand);
+    add(addTubeCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,14 +1,21 @@
 // The vocal tract's volume-velocity transfer function H = U_lips / U_glottis by chain
 // (transmission) matrices, glottis → lips (Fant 1960; Badin & Fant 1984; Sondhi & Schroeter 1987).
-// Each section is a uniform lossy transmission line with, per unit length,
-//   series impedance   z = R' + sL',        L' = ρ/A,  R' = (S/A²)·√(ρμω/2)
-//   shunt admittance   y = G' + sC' + Y_w', C' = A/(ρc²),
-//                      G' = S(η−1)/(ρc²)·√(λω/(2 c_p ρ)),  Y_w' = S/(R_w + s·m_w)
-// with perimeter S = 2√(πA) (circular section), and chain matrix
-//   [cosh γl, Z₀ sinh γl; sinh γl / Z₀, cosh γl],  γ = √(zy), Z₀ = z/γ.
+// Each section of area A, length l, perimeter S = 2√(πA) is a lossy T-section (Fant 1960;
+// Badin & Fant 1984) whose lossless part is exact: the lossless line of delay τ = l/c is exactly
+// the T-section with series arms Z/2 each and shunt Y,
+//   Z = 2·Z₀·tanh(sτ/2),  Y = sinh(sτ)/Z₀,  Z₀ = ρc/A,
+// and the losses are lumped onto it as in Badin & Fant:
+//   series   R = (S·l/A²)·√(ρμω/2)                                  (viscous boundary layer)
+//   shunt    G = S·l·(η−1)/(ρc²)·√(λω/(2·c_p·ρ))                     (heat conduction)
+//            Y_w = S·l/(R_w + s·m_w)                                 (yielding walls)
+// so with no losses the model is the exact closed–open tube, and with losses it is the
+// standard lossy T-section model of the reference (acoustics.md). Chain matrix of a T-section:
+//   [1 + ZY/2, Z(1 + ZY/4); Y, 1 + ZY/2].
 // The lips are loaded by Flanagan's radiation impedance, R‖L of a piston in a baffle:
 //   L_r = 8ρ/(3π√(πA)),  R_r = 128ρc/(9π²A)  (the waveguide uses the same load).
-// The glottis is an ideal volume-velocity source. Everything is written for complex frequency s
+// The glottis is a volume-velocity source U_s behind the glottal resistance that the waveguide's
+// glottal reflection r_g stands for, Z_g = Z₀(1+r_g)/(1−r_g) with Z₀ of the first section; so
+// H = U_lips/U_s = 1/(c·Z_r + d + (a·Z_r + b)/Z_g), and r_g = 1 (lossless) is the ideal source. Everything is written for complex frequency s
 // (rad/s) so the formants can be found as the complex poles of H; the √ω of the boundary-layer
 // losses is continued analytically as √(−js).
 #pragma once
@@ -30,7 +37,7 @@ ChainMatrix sectionChainMatrix(double length_m, double area_m2, const TractAcous
 ChainMatrix tractChainMatrix(const AreaFunction& af, const TractAcoustics& ac, cplx s);
 cplx radiationImpedance(double lip_area_m2, const TractAcoustics& ac, cplx s);
 
-// The denominator of H: U_glottis/U_lips = c·Z_r + d. Its zeros are the formants.
+// The denominator of H: U_source/U_lips. Its zeros are the formants.
 cplx transferDenominator(const AreaFunction& af, const TractAcoustics& ac, cplx s);
 cplx transferFunction(const AreaFunction& af, const TractAcoustics& ac, cplx s);
 

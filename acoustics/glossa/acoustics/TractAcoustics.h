@@ -25,8 +25,10 @@ struct TractAcoustics {
     // The waveguide's viscous/thermal attenuation is frequency-independent: it equals the
     // chain-matrix loss (R/2Z + G·Z/2 per metre) evaluated at this frequency.
     double waveguide_loss_reference_hz = 1000.0;
-    // Reflection of the glottal end in the waveguide (1 = closed, the transfer function's
-    // ideal flow source). A real glottis absorbs; < 1 widens bandwidths, barely moves formants.
+    // Reflection of the glottal end (1 = closed, an ideal flow source). Both models use it: the
+    // waveguide as the glottal end's reflection, the transfer function as the equivalent source
+    // resistance Z_g = Z₀(1+r)/(1−r). A real glottis absorbs during its open phase; 0.75 (as in
+    // Pink Trombone) widens B1 to the 50–100 Hz of natural vowels and barely moves formants.
     double glottal_reflection = 0.9;
 
     // Hard walls, no losses, ideal open end, closed glottis: the textbook lossless tube.

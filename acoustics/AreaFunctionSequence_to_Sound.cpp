@@ -1,0 +1,213 @@
+#include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "glossa/InputError.h"
+#include "glossa/acoustics/KellyLochbaumTract.h"
+#include "glossa/acoustics/LFSource.h"
+#include "glossa/acoustics/Noise.h"
+#include "glossa/acoustics/Resampler.h"
+
+namespace glossa::acoustics {
+
+SourceControls SourceControls::constant(double f0_hz, double voicing, double aspiration) {
+    return {{0.0}, {f0_hz}, {voicing}, {aspiration}};
+}
+
+void SourceControls::at(double t, double& f0, double& voicing_out, double& aspiration_out) const {
+    const size_t n = time_s.size();
+    size_t i = 0;
+    double w = 0;
+    if (n > 1 && t > time_s.front()) {
+        if (t >= time_s.back()) { i = n - 2; w = 1; }
+        else {
+            i = static_cast<size_t>(std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin()) - 1;
+            w = (t - time_s[i]) / (time_s[i + 1] - time_s[i]);
+        }
+    }
+    const size_t j = std::min(i + 1, n - 1);
+    f0 = (1 - w) * f0_hz[i] + w * f0_hz[j];
+    voicing_out = (1 - w) * voicing[i] + w * voicing[j];
+    aspiration_out = (1 - w) * aspiration[i] + w * aspiration[j];
+}
+
+void RenderSettings::validate() const {
+    if (!(sample_rate_hz >= 8000 && sample_rate_hz <= 384000))
+        throw std::invalid_argument("sample rate must be within 8000..384000 Hz");
+    if (!(control_period_s > 0 && control_period_s <= 0.01))
+        throw std::invalid_argument("control period must be within 0..10 ms");
+    if (!(oversampling >= 1 && oversampling <= 8)) throw std::invalid_argument("oversampling must be within 1..8");
+    acoustics.validate();
+    if (!(voice.peak_flow_m3_s >= 0 && voice.jitter >= 0 && voice.shimmer >= 0))
+        throw std::invalid_argument("voice flow, jitter and shimmer must be >= 0");
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// One render: the waveguide, its sources and the variable-rate output it produces.
+class Renderer {
+public:
+    Renderer(const AreaFunctionSequence& seq, const SourceControls& src, const RenderSettings& s)
+        : seq_(seq), src_(src), s_(s),
+          n_(std::max(2, static_cast<int>(std::ceil(2 * seq.maxLength_m() * s.oversampling * s.sample_rate_hz /
+                                                        s.acoustics.sound_speed_m_s - 1e-6)))),
+          tract_(n_, s.acoustics), pulse_(s.voice.rd),
+          jitter_rng_(s.noise.seed), asp_rng_(s.noise.seed + 1), fric_rng_(s.noise.seed + 2),
+          burst_rng_(s.noise.seed + 3) {
+        frames_.resize(seq.frames.size(), std::vector<double>(n_));
+        for (size_t f = 0; f < seq.frames.size(); ++f) resampleUniform(seq.frames[f], n_, frames_[f].data());
+        shape_.resize(n_);
+    }
+
+    void run(double start_s, double end_s) {
+        double t = start_s;
+        setShapeAt(t, 0);
+        long step = 0;
+        while (t < end_s + 4 * dt()) {  // a little past the end, for the output interpolation
+            const int block = std::max(1, static_cast<int>(std::lround(s_.control_period_s / dt())));
+            controlStep(t);
+            if (frames_.size() > 1) setShapeAt(t + block * dt(), block);
+            for (int i = 0; i < block; ++i, ++step) {
+                const double T = dt();
+                const double u = tract_.process(sourceFlow(t, T));
+                addNoise(t, T);
+                out_.push_back(s_.acoustics.air_density_kg_m3 / (4 * kPi) * (u - u_prev_) / T);
+                out_t_.push_back(t);
+                u_prev_ = u;
+                t += T;
+            }
+            if (!std::isfinite(out_.back()))
+                throw SimulationError("acoustics: the waveguide produced a non-finite value at t = " +
+                                      std::to_string(t) + " s");
+        }
+    }
+
+    Waveform resampleTo(double start_s, double end_s) const;
+
+private:
+    double dt() const { return 1.0 / tract_.sampleRate_hz(); }
+
+    void setShapeAt(double t, int ramp) {
+        int i; double w;
+        seq_.locate(t, i, w);
+        const bool single = frames_.size() == 1;
+        for (int k = 0; k < n_; ++k)
+            shape_[k] = single ? frames_[0][k] : (1 - w) * frames_[i][k] + w * frames_[i + 1][k];
+        tract_.setShape(shape_.data(), seq_.length_m(t) / n_, ramp);
+        // The constriction (for turbulence) and occlusion state, at control rate.
+        constriction_ = 1;
+        for (int k = 1; k < n_ - 1; ++k) if (shape_[k] < shape_[constriction_]) constriction_ = k;
+        min_area_ = *std::min_element(shape_.begin(), shape_.end());
+    }
+
+    void controlStep(double t) {
+        src_.at(t, f0_, voicing_, aspiration_);
+        const bool closed = min_area_ < s_.noise.occlusion_area_m2;
+        if (closed) closure_s_ += s_.control_period_s;
+        if (!closed && was_closed_ && s_.noise.bursts) {
+            burst_level_ = s_.noise.burst_pressure_pa * std::min(1.0, closure_s_ / 0.03);
+            burst_start_ = t;
+            burst_junction_ = std::clamp(constriction_ + 1, 1, n_ - 1);
+        }
+        if (!closed) closure_s_ = 0;
+        was_closed_ = closed;
+    }
+
+    double sourceFlow(double t, double T) {
+        const VoiceSettings& v = s_.voice;
+        if (v.impulse) {
+            const bool first = !impulse_done_;
+            impulse_done_ = true;
+            return first ? 1e-8 / T : 0.0;  // a 10 mm³ puff in one sample
+        }
+        if (phase_.advance(f0_ * period_scale_, T)) {
+            period_scale_ = 1 + v.jitter * jitter_rng_.gaussian();
+            amp_scale_ = std::max(0.0, 1 + v.shimmer * jitter_rng_.gaussian());
+        }
+        const double voiced = voicing_ * v.peak_flow_m3_s * amp_scale_ * pulse_.flow(phase_.phase());
+        const double noise_amp = v.aspiration_flow_m3_s * aspiration_ +
+                                 v.breathiness * v.aspiration_flow_m3_s * (voiced / std::max(v.peak_flow_m3_s, 1e-12));
+        (void)t;
+        return noise_amp > 0 ? voiced + noise_amp * asp_rng_.gaussian() : voiced;
+    }
+
+    void addNoise(double t, double /*T*/) {
+        const NoiseSettings& ns = s_.noise;
+        if (ns.frication && s_.voice.peak_flow_m3_s > 0) {
+            const double A = std::max(shape_[constriction_], kOcclusionArea_m2);
+            const double nu = s_.acoustics.air_viscosity_pa_s / s_.acoustics.air_density_kg_m3;
+            const double re = std::abs(tract_.flow(constriction_)) * 2 / (std::sqrt(kPi * A) * nu);
+            if (re > ns.critical_reynolds && min_area_ >= ns.occlusion_area_m2)
+                tract_.addPressureSource(std::min(constriction_ + 1, n_ - 1),
+                    ns.frication_gain_pa * (re * re - ns.critical_reynolds * ns.critical_reynolds) * fric_rng_.gaussian());
+        }
+        if (burst_level_ > 0) {
+            const double env = std::exp(-(t - burst_start_) / ns.burst_decay_s);
+            if (env < 1e-3) burst_level_ = 0;
+            else tract_.addPressureSource(burst_junction_, burst_level_ * env * burst_rng_.gaussian());
+        }
+    }
+
+    const AreaFunctionSequence& seq_;
+    const SourceControls& src_;
+    const RenderSettings& s_;
+    int n_;
+    KellyLochbaumTract tract_;
+    LFPulse pulse_;
+    GlottalPhase phase_;
+    Noise jitter_rng_, asp_rng_, fric_rng_, burst_rng_;
+    std::vector<std::vector<double>> frames_;
+    std::vector<double> shape_;
+    int constriction_ = 1, burst_junction_ = 1;
+    double min_area_ = 0, closure_s_ = 0, burst_level_ = 0, burst_start_ = 0;
+    bool was_closed_ = false, impulse_done_ = false;
+    double f0_ = 100, voicing_ = 1, aspiration_ = 0, period_scale_ = 1, amp_scale_ = 1, u_prev_ = 0;
+    std::vector<double> out_, out_t_;
+};
+
+Waveform Renderer::resampleTo(double start_s, double end_s) const {
+    Waveform w;
+    w.sample_rate_hz = s_.sample_rate_hz;
+    const long n_out = std::lround((end_s - start_s) * s_.sample_rate_hz);
+    w.samples.resize(std::max(0L, n_out));
+    // A static tract whose rate equals the output rate to 10 ppm (e.g. 44 × 0.396825 cm at
+    // 44.1 kHz, 1 ppm off) is copied sample for sample: the time scale is off by < 10 ppm.
+    const bool same_grid = seq_.frames.size() == 1 &&
+                           std::abs(tract_.sampleRate_hz() - s_.sample_rate_hz) < 1e-5 * s_.sample_rate_hz;
+    if (same_grid) {
+        std::copy_n(out_.begin(), w.samples.size(), w.samples.begin());
+        return w;
+    }
+    const SincInterpolator interp(12);
+    const long n_sim = static_cast<long>(out_.size());
+    long k = 0;
+    for (long i = 0; i < n_out; ++i) {
+        const double tau = start_s + static_cast<double>(i) / s_.sample_rate_hz;
+        while (k + 2 < n_sim && out_t_[k + 1] <= tau) ++k;
+        const double step = out_t_[k + 1] - out_t_[k];
+        const double u = static_cast<double>(k) + (tau - out_t_[k]) / step;
+        w.samples[i] = interp.at(out_.data(), n_sim, u, s_.sample_rate_hz * step);
+    }
+    return w;
+}
+
+}  // namespace
+
+Waveform renderSound(const AreaFunctionSequence& tract, const SourceControls& source, double start_s,
+                     double end_s, const RenderSettings& settings) {
+    settings.validate();
+    if (tract.empty()) throw std::invalid_argument("renderSound: no area function");
+    if (source.time_s.empty()) throw std::invalid_argument("renderSound: no source controls");
+    if (!(end_s > start_s)) throw std::invalid_argument("renderSound: end must follow start");
+    Renderer r(tract, source, settings);
+    r.run(start_s, end_s);
+    return r.resampleTo(start_s, end_s);
+}
+
+}  // namespace glossa::acoustics

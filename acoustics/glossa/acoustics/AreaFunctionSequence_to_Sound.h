@@ -1,0 +1,69 @@
+// Renders the sound of a (time-varying) area function: LF glottal flow, aspiration, turbulence
+// noise at constrictions and release bursts drive the KellyLochbaumTract; the radiated pressure
+// is read back at the output rate by band-limited interpolation.
+//
+// Tract lengths that are not a multiple of Δz = c/(2·fs): the tract always has N sections, N
+// fixed for the whole render from the longest frame (N = ⌈2·L_max·K·fs/c⌉ with oversampling K),
+// and the waveguide runs at its own rate fs_sim(t) = N·c/(2·L(t)) ≥ K·fs (Story's scheme,
+// acoustics.md, extended to a length that varies in time: the simulation clock follows L(t)
+// smoothly, so there is never a change of N and never a click).
+// Each frame is resampled onto the N sections by volume-preserving averaging; where an area step
+// falls inside a section this moves the formants by up to ≈ 0.5 %/K for a 7:1 step (first order
+// in the section length), hence the default K = 2.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "glossa/acoustics/AreaFunction.h"
+#include "glossa/acoustics/TractAcoustics.h"
+#include "glossa/acoustics/Waveform.h"
+
+namespace glossa::acoustics {
+
+// Glottal controls, piecewise-linear in time (held outside the given times).
+struct SourceControls {
+    std::vector<double> time_s, f0_hz, voicing, aspiration;  // voicing, aspiration in 0..1
+    static SourceControls constant(double f0_hz, double voicing = 1, double aspiration = 0);
+    void at(double t, double& f0_hz, double& voicing, double& aspiration) const;
+};
+
+struct VoiceSettings {
+    // LF shape (0.3 pressed … 2.7 breathy; 1–1.5 modal). 0.45 (firm voice): its short return phase
+    // keeps the source spectrum from tilting under 10-pole LPC, so Praat reads the tract's formants
+    // to ≈ 1–3 % (docs/acoustics.md has the measurements); modal Rd 1 biases Praat's F1 by −10 %.
+    double rd = 0.45;
+    double peak_flow_m3_s = 3.0e-4;        // peak glottal flow at voicing 1 (300 cm³/s)
+    double jitter = 0.005;                 // s.d. of the relative period perturbation
+    double shimmer = 0.03;                 // s.d. of the relative pulse-amplitude perturbation
+    double aspiration_flow_m3_s = 6e-5;    // r.m.s. aspiration noise flow at aspiration 1
+    double breathiness = 0.03;             // aspiration during voicing, × flow/peak_flow
+    bool impulse = false;                  // one flow impulse at the start instead (impulse response)
+};
+
+struct NoiseSettings {
+    bool frication = true;
+    double critical_reynolds = 1800;        // turbulence above Re_c (Flanagan 1972; acoustics.md)
+    double frication_gain_pa = 2e-7;        // p_noise = gain·(Re² − Re_c²)·N(0,1), Pa
+    bool bursts = true;
+    double occlusion_area_m2 = 1e-7;        // a tract narrower than 0.1 mm² counts as closed
+    double burst_pressure_pa = 30;          // r.m.s. burst noise after a ≥ 30 ms closure
+    double burst_decay_s = 0.006;           // exponential decay of the burst
+    uint64_t seed = 1;
+};
+
+struct RenderSettings {
+    double sample_rate_hz = 44100;
+    TractAcoustics acoustics;
+    VoiceSettings voice;
+    NoiseSettings noise;
+    double control_period_s = 0.0005;  // shape and source updates; coefficients ramp in between
+    int oversampling = 2;              // waveguide rate ≥ oversampling × sample_rate_hz (1..8)
+    void validate() const;             // throws std::invalid_argument
+};
+
+// Radiated pressure (Pa at 1 m) from start_s to end_s. Throws SimulationError (naming the time)
+// if the waveguide produces a non-finite value.
+Waveform renderSound(const AreaFunctionSequence& tract, const SourceControls& source,
+                     double start_s, double end_s, const RenderSettings& settings);
+
+}  // namespace glossa::acoustics

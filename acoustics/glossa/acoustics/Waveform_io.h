@@ -1,0 +1,28 @@
+// Sound files through libsndfile (WAV, FLAC, AIFF, … whatever it reads).
+#pragma once
+#include <string>
+
+#include "glossa/acoustics/Waveform.h"
+
+namespace glossa::acoustics {
+
+// Reads the first channel (documented: stereo files are analysed on channel 1), samples in
+// [−1, 1]. Throws InputError(path, 0, …) when the file is missing or not a sound file.
+Waveform readSoundFile(const std::string& path);
+
+enum class SampleFormat { pcm16, pcm24, float32 };
+
+struct WavScaling {
+    // Peak-normalise to this level in dBFS (default −1 dBFS), or, when full_scale_pa > 0, write
+    // pressure/full_scale_pa (calibrated files); a calibrated file that would clip is scaled
+    // down to the peak level instead — never clipped — and wasScaledDown() reports it.
+    double peak_dbfs = -1.0;
+    double full_scale_pa = 0.0;
+};
+
+// Writes a mono WAV atomically (temporary file, then rename). Returns the factor applied
+// (file value = factor × sample).
+double writeWav(const std::string& path, const Waveform& w, const WavScaling& scaling = {},
+                SampleFormat format = SampleFormat::pcm16);
+
+}  // namespace glossa::acoustics

@@ -1,0 +1,29 @@
+# glossa's tests: unit and physics tests (GoogleTest), command-line contract tests (shell),
+# and benchmarks (Google Benchmark; not run by ctest). Praat-based tests need praat on PATH.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(glossa_test_support STATIC support/TestSupport.cpp)
+target_include_directories(glossa_test_support PUBLIC support)
+target_link_libraries(glossa_test_support PUBLIC glossa_acoustics PRIVATE glossa_warnings)
+target_compile_definitions(glossa_test_support PRIVATE
+  GLOSSA_SHARED_DIR="${GLOSSA_SHARED_DIR}" GLOSSA_PROGRAM="$<TARGET_FILE:glossa>")
+
+add_executable(test_acoustics
+  acoustics/test_area_function_io.cpp
+  acoustics/test_transfer_function.cpp
+  acoustics/test_waveguide.cpp
+  acoustics/test_sources.cpp
+  acoustics/test_praat_agreement.cpp
+)
+target_link_libraries(test_acoustics PRIVATE glossa_test_support glossa_acoustics GTest::gtest_main glossa_warnings)
+gtest_discover_tests(test_acoustics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli_contracts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:glossa>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+
+if(GLOSSA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_acoustics bench/bench_acoustics.cpp)
+  target_link_libraries(bench_acoustics PRIVATE glossa_acoustics benchmark::benchmark glossa_warnings)
+endif()

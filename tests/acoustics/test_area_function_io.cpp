@@ -1,0 +1,84 @@
+// Area-function files: every malformed input is an InputError naming FILE:LINE.
+#include <gtest/gtest.h>
+
+#include "glossa/InputError.h"
+#include "glossa/acoustics/AreaFunction_io.h"
+
+using namespace glossa;
+using namespace glossa::acoustics;
+
+namespace {
+
+int errorLine(const std::string& text) {
+    try {
+        parseAreaFunctionText(text, "t.csv");
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), "t.csv");
+        EXPECT_NE(std::string(e.what()).find("t.csv:" + std::to_string(e.line()) + ": "), std::string::npos);
+        return e.line();
+    }
+    return -1;
+}
+
+TEST(AreaFunctionIo, ReadsSingleShapeInSI) {
+    const auto seq = parseAreaFunctionText("length_cm,area_cm2\n0.5,3\n# comment\n\n1.5,2.5\n", "t.csv");
+    ASSERT_EQ(seq.frames.size(), 1u);
+    ASSERT_EQ(seq.frames[0].sections(), 2);
+    EXPECT_DOUBLE_EQ(seq.frames[0].length_m[1], 0.015);
+    EXPECT_DOUBLE_EQ(seq.frames[0].area_m2[0], 3e-4);
+    EXPECT_NEAR(seq.frames[0].totalLength_m(), 0.02, 1e-15);
+}
+
+TEST(AreaFunctionIo, ReadsSequenceFrames) {
+    const auto seq = parseAreaFunctionText(
+        "time_s,length_cm,area_cm2\n0,1,3\n0,1,3\n0.5,1,2\n0.5,1,2\n0.5,1,1\n", "t.csv");
+    ASSERT_EQ(seq.frames.size(), 2u);
+    EXPECT_EQ(seq.frames[1].sections(), 3);
+    EXPECT_DOUBLE_EQ(seq.time_s[1], 0.5);
+}
+
+TEST(AreaFunctionIo, RejectsBadInputAtTheRightLine) {
+    EXPECT_EQ(errorLine(""), 0);                                          // empty
+    EXPECT_EQ(errorLine("length,area\n1,2\n"), 1);                        // unknown header
+    EXPECT_EQ(errorLine("length_cm\n1\n"), 1);                            // missing column
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1,x\n"), 3);            // non-numeric
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\nnan,2\n"), 3);          // NaN
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n0,2\n"), 3);            // zero length
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n-1,2\n"), 3);           // negative length
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1,-0.1\n"), 3);         // negative area
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n"), 2);                 // fewer than 2 sections
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1\n"), 3);              // missing field
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n"), 1);                      // header only
+    EXPECT_EQ(errorLine("time_s,length_cm,area_cm2\n0.2,1,2\n0.2,1,2\n0.1,1,2\n0.1,1,2\n"), 4);  // decreasing time
+    EXPECT_EQ(errorLine(std::string("length_cm,area_cm2\n1,2\n\0\0", 25)), 1);  // binary
+}
+
+TEST(AreaFunctionIo, ZeroAreaIsAnOcclusionNotAnError) {
+    EXPECT_NO_THROW(parseAreaFunctionText("length_cm,area_cm2\n1,2\n1,0\n1,2\n", "t.csv"));
+}
+
+TEST(AreaFunctionIo, RoundTripsThroughText) {
+    AreaFunction af = AreaFunction::uniform(5, 0.0035, 2.5e-4);
+    af.area_m2[2] = 0;
+    const auto back = parseAreaFunctionText(formatAreaFunction(af), "rt.csv").frames[0];
+    ASSERT_EQ(back.sections(), 5);
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_NEAR(back.length_m[i], af.length_m[i], 1e-12);
+        EXPECT_NEAR(back.area_m2[i], af.area_m2[i], 1e-12);
+    }
+}
+
+TEST(AreaFunction, UniformResamplingConservesVolume) {
+    AreaFunction af;
+    af.length_m = {0.03, 0.05, 0.02};
+    af.area_m2 = {1e-4, 4e-4, 2e-4};
+    for (int n : {3, 7, 10, 44}) {
+        std::vector<double> a(n);
+        resampleUniform(af, n, a.data());
+        double vol = 0;
+        for (double x : a) vol += x * af.totalLength_m() / n;
+        EXPECT_NEAR(vol, 0.03 * 1e-4 + 0.05 * 4e-4 + 0.02 * 2e-4, 1e-15) << n;
+    }
+}
+
+}  // namespace

@@ -1,0 +1,84 @@
+#include "TestSupport.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace glossa::test {
+
+std::string sharedDir() { return GLOSSA_SHARED_DIR; }
+std::string glossaProgram() { return GLOSSA_PROGRAM; }
+
+std::string tempPath(const std::string& name) {
+    static const std::string dir = [] {
+        auto d = std::filesystem::temp_directory_path() / ("glossa-test-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(d);
+        return d.string();
+    }();
+    return dir + "/" + name;
+}
+
+bool praatAvailable() { return std::system("command -v praat_nogui >/dev/null 2>&1 || command -v praat >/dev/null 2>&1") == 0; }
+
+acoustics::AreaFunction twoTube(double a1, double l1, double a2, double l2, double dz) {
+    acoustics::AreaFunction af;
+    for (auto [a, l] : {std::pair{a1, l1}, std::pair{a2, l2}}) {
+        const int n = std::max(1, static_cast<int>(std::lround(l / dz)));
+        for (int i = 0; i < n; ++i) {
+            af.length_m.push_back(l / n * 1e-2);
+            af.area_m2.push_back(a * 1e-4);
+        }
+    }
+    return af;
+}
+
+double dftMagnitude(const acoustics::Waveform& w, double f) {
+    const size_t n = w.samples.size();
+    double re = 0, im = 0;
+    const double step = 2 * std::numbers::pi * f / w.sample_rate_hz;
+    for (size_t i = 0; i < n; ++i) {
+        const double hann = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * i / n);
+        re += w.samples[i] * hann * std::cos(step * i);
+        im -= w.samples[i] * hann * std::sin(step * i);
+    }
+    return std::hypot(re, im);
+}
+
+double spectralPeak(const acoustics::Waveform& w, double lo, double hi, double step) {
+    double best = lo, best_mag = -1;
+    for (double f = lo; f <= hi; f += step) {
+        const double m = dftMagnitude(w, f);
+        if (m > best_mag) { best_mag = m; best = f; }
+    }
+    double a = best - step, b = best + step;  // golden-section refinement
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    for (int it = 0; it < 30; ++it) {
+        const double c = b - g * (b - a), d = a + g * (b - a);
+        if (dftMagnitude(w, c) > dftMagnitude(w, d)) b = d; else a = c;
+    }
+    return 0.5 * (a + b);
+}
+
+std::optional<std::vector<double>> praatMeanFormants(const std::string& wav, double ceiling_hz) {
+    const std::string out = wav + ".praat.csv";
+    const std::string cmd = "sh '" + sharedDir() + "/tools/praat/measure.sh' '" + wav + "' '" + out + "' " +
+                            std::to_string(static_cast<int>(ceiling_hz)) + " >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) return std::nullopt;
+    std::ifstream in(out + ".mean");
+    std::string header, line;
+    if (!std::getline(in, header) || !std::getline(in, line)) return std::nullopt;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    for (int i = 0; std::getline(ss, cell, ','); ++i)
+        if (i >= 2) v.push_back(cell == "NA" ? std::nan("") : std::stod(cell));
+    return v;
+}
+
+}  // namespace glossa::test
