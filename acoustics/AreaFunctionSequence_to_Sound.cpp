@@ -50,6 +50,27 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// Turbulence noise is not white: its source spectrum is broad, peaking at a few kHz and falling
+// above (Stevens 1998, ch. 3). Two cascaded one-pole low-passes at `corner_hz` (−12 dB/oct, so
+// −6 dB/oct after the radiation's +6) keep burst and frication energy in the speech band,
+// where the front cavity then shapes it. Unit r.m.s. for unit white input.
+class NoiseColour {
+public:
+    NoiseColour(double corner_hz, double rate_hz) {
+        a_ = 1 - std::exp(-2 * kPi * corner_hz / rate_hz);
+        const double p = 1 - a_;  // Σh² of a²/(1−p·z⁻¹)² is a⁴(1+p²)/(1−p²)³
+        norm_ = 1 / std::sqrt(a_ * a_ * a_ * a_ * (1 + p * p) / std::pow(1 - p * p, 3));
+    }
+    double process(double x) {
+        y1_ += a_ * (x - y1_);
+        y2_ += a_ * (y1_ - y2_);
+        return norm_ * y2_;
+    }
+
+private:
+    double a_, norm_, y1_ = 0, y2_ = 0;
+};
+
 // One render: the waveguide, its sources and the variable-rate output it produces.
 class Renderer {
 public:
@@ -59,7 +80,9 @@ public:
                                                         s.acoustics.sound_speed_m_s - 1e-6)))),
           tract_(n_, s.acoustics), pulse_(s.voice.rd),
           jitter_rng_(s.noise.seed), asp_rng_(s.noise.seed + 1), fric_rng_(s.noise.seed + 2),
-          burst_rng_(s.noise.seed + 3) {
+          burst_rng_(s.noise.seed + 3),
+          fric_colour_(s.noise.noise_corner_hz, tract_.sampleRate_hz()),
+          burst_colour_(s.noise.noise_corner_hz, tract_.sampleRate_hz()) {
         frames_.resize(seq.frames.size(), std::vector<double>(n_));
         for (size_t f = 0; f < seq.frames.size(); ++f) resampleUniform(seq.frames[f], n_, frames_[f].data());
         shape_.resize(n_);
@@ -145,12 +168,13 @@ private:
             const double re = std::abs(tract_.flow(constriction_)) * 2 / (std::sqrt(kPi * A) * nu);
             if (re > ns.critical_reynolds && min_area_ >= ns.occlusion_area_m2)
                 tract_.addPressureSource(std::min(constriction_ + 1, n_ - 1),
-                    ns.frication_gain_pa * (re * re - ns.critical_reynolds * ns.critical_reynolds) * fric_rng_.gaussian());
+                    ns.frication_gain_pa * (re * re - ns.critical_reynolds * ns.critical_reynolds) *
+                        fric_colour_.process(fric_rng_.gaussian()));
         }
         if (burst_level_ > 0) {
             const double env = std::exp(-(t - burst_start_) / ns.burst_decay_s);
             if (env < 1e-3) burst_level_ = 0;
-            else tract_.addPressureSource(burst_junction_, burst_level_ * env * burst_rng_.gaussian());
+            else tract_.addPressureSource(burst_junction_, burst_level_ * env * burst_colour_.process(burst_rng_.gaussian()));
         }
     }
 
@@ -162,6 +186,7 @@ private:
     LFPulse pulse_;
     GlottalPhase phase_;
     Noise jitter_rng_, asp_rng_, fric_rng_, burst_rng_;
+    NoiseColour fric_colour_, burst_colour_;
     std::vector<std::vector<double>> frames_;
     std::vector<double> shape_;
     int constriction_ = 1, burst_junction_ = 1;

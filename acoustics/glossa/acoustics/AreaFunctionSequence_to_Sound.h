@@ -48,6 +48,7 @@ struct NoiseSettings {
     double occlusion_area_m2 = 1e-7;        // a tract narrower than 0.1 mm² counts as closed
     double burst_pressure_pa = 30;          // r.m.s. burst noise after a ≥ 30 ms closure
     double burst_decay_s = 0.006;           // exponential decay of the burst
+    double noise_corner_hz = 2000;          // turbulence and burst noise: −12 dB/oct above this
     uint64_t seed = 1;
 };
 
