@@ -11,6 +11,9 @@ add_library(glossa_acoustics
   Resampler.cpp
   Waveform_io.cpp
   AreaFunctionSequence_to_Sound.cpp
+  LPC.cpp
+  Sound_to_Formant.cpp
+  FormantTrack_io.cpp
 )
 target_include_directories(glossa_acoustics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glossa_acoustics PUBLIC glossa_core PRIVATE glossa_warnings PkgConfig::SNDFILE)

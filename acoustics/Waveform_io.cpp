@@ -34,9 +34,10 @@ Waveform readSoundFile(const std::string& path) {
         throw InputError(path, 0, "sound file has no channels or no sample rate");
     Waveform w;
     w.sample_rate_hz = info.samplerate;
-    std::vector<double> frame_block(static_cast<size_t>(info.channels) * 4096);
+    std::vector<double> frame_block(static_cast<size_t>(info.channels) * 65536);
+    if (info.frames > 0 && info.frames < (sf_count_t(1) << 34)) w.samples.reserve(static_cast<size_t>(info.frames));
     while (true) {
-        const sf_count_t got = sf_readf_double(f.get(), frame_block.data(), 4096);
+        const sf_count_t got = sf_readf_double(f.get(), frame_block.data(), 65536);
         if (got <= 0) break;
         for (sf_count_t i = 0; i < got; ++i) w.samples.push_back(frame_block[i * info.channels]);
     }

@@ -15,6 +15,7 @@ add_executable(test_acoustics
   acoustics/test_waveguide.cpp
   acoustics/test_sources.cpp
   acoustics/test_praat_agreement.cpp
+  acoustics/test_formant_tracking.cpp
 )
 target_link_libraries(test_acoustics PRIVATE glossa_test_support glossa_acoustics GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_acoustics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     };
     add(addTransferCommand);
     add(addTubeCommand);
+    add(addFormantsCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,7 @@
 #include "glossa/acoustics/AreaFunction_to_TransferFunction.h"
 #include "glossa/acoustics/KellyLochbaumTract.h"
 #include "glossa/acoustics/LFSource.h"
+#include "glossa/acoustics/Sound_to_Formant.h"
 
 using namespace glossa::acoustics;
 
@@ -74,6 +75,19 @@ void BM_Formants(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(areaFunctionFormants(af, ac));
 }
 BENCHMARK(BM_Formants)->Unit(benchmark::kMicrosecond);
+
+// Formant tracking of one minute of 44.1 kHz speech-like audio (a vowel glide rendered by the
+// waveguide), Praat's default settings; the samples are in memory (no file I/O).
+void BM_TrackOneMinute(benchmark::State& state) {
+    AreaFunction a = schwa44(), b = schwa44();
+    for (int i = 0; i < 44; ++i) b.area_m2[i] = (i < 22 ? 6.0 : 1.0) * 1e-4;
+    const AreaFunctionSequence seq{{0.0, 30.0, 60.0}, {a, b, a}};
+    const Waveform w = renderSound(seq, SourceControls::constant(110), 0, 60, RenderSettings{});
+    for (auto _ : state) benchmark::DoNotOptimize(soundToFormants(w));
+    state.counters["rtf"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TrackOneMinute)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -9,7 +9,7 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
 
-for sub in "" transfer tube; do
+for sub in "" transfer tube formants; do
   if "$G" $sub --help >"$T/help" 2>&1 && grep -q -i "usage" "$T/help"; then ok; else bad "glossa $sub --help"; fi
 done
 
@@ -62,6 +62,31 @@ rm -f "$T/out.wav"
 [ $rc -eq 2 ] && grep -qE "^$T/nonexistent.csv:0: " "$T/err" && [ ! -e "$T/out.wav" ] && ok || bad "missing file: exit $rc '$(cat "$T/err")'"
 # Unknown option → usage error, exit 2.
 "$G" transfer "$T/uni.csv" --bogus >/dev/null 2>&1; [ $? -eq 2 ] && ok || bad "unknown option exit status"
+
+# formants: the contract's CSV header; bad sound files → FILE:0: …, exit 2, no output.
+"$G" formants "$T/uni.wav" -o "$T/uni_f.csv" && [ "$(head -1 "$T/uni_f.csv")" = "time_s,intensity_db,F1_hz,B1_hz,F2_hz,B2_hz,F3_hz,B3_hz,F4_hz,B4_hz,F5_hz,B5_hz" ] && ok || bad "formants CSV header"
+[ "$(wc -l <"$T/uni_f.csv")" -gt 10 ] && ok || bad "formants frames"
+"$G" formants "$T/uni.wav" --format praat | head -2 | grep -q 'Object class = "Formant 2"' && ok || bad "formants --format praat"
+check_bad_sound() {  # name; file prepared by the caller
+  rm -f "$T/out.csv"
+  "$G" formants "$T/$1" -o "$T/out.csv" 2>"$T/err"; local rc=$?
+  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$T/$1:0: " "$T/err" && [ ! -e "$T/out.csv" ]; then ok
+  else bad "formants $1: exit $rc, '$(cat "$T/err")'"; fi
+}
+: >"$T/empty.wav"; check_bad_sound empty.wav
+printf 'this is not a sound file at all\n' >"$T/text.wav"; check_bad_sound text.wav
+head -c 30 "$T/uni.wav" >"$T/cut_header.wav"; check_bad_sound cut_header.wav
+check_bad_sound missing.wav
+if command -v sox >/dev/null; then
+  sox -n -r 16000 -c 1 -b 16 "$T/zero.wav" trim 0 0 2>/dev/null; check_bad_sound zero.wav
+  sox -D -n -r 16000 -c 1 -b 16 "$T/silence.wav" trim 0 0.5 2>/dev/null  # -D: no dither, true zeros
+  "$G" formants "$T/silence.wav" -o "$T/sil.csv" 2>"$T/err" && awk -F, 'NR>1 && $3 != "" { exit 1 }' "$T/sil.csv" && ok || bad "silence: a valid empty track"
+fi
+# A WAV truncated in its data: whatever libsndfile recovers is tracked, or a clean error; never a crash.
+head -c 20000 "$T/uni.wav" >"$T/cut_data.wav"
+"$G" formants "$T/cut_data.wav" -o "$T/cut.csv" 2>"$T/err"; rc=$?
+{ [ $rc -eq 0 ] && [ -s "$T/cut.csv" ]; } || { [ $rc -eq 2 ] && [ ! -e "$T/cut.csv" ]; } && ok || bad "truncated data: exit $rc"
+"$G" formants "$T/uni.wav" --ceiling 10 >/dev/null 2>&1; [ $? -eq 2 ] && ok || bad "formants: out-of-range option exits 2"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -14,12 +14,25 @@ public:
     int zeroCrossings() const { return zc_; }
     // x at fractional index u (samples outside [0, n) are zero).
     double at(const double* x, long n, double u, double cutoff) const;
+    double kernel(double v) const;  // windowed sinc at v zero crossings (0 for |v| ≥ zc)
 
 private:
-    double kernel(double v) const;  // windowed sinc at v zero crossings, |v| < zc
     int zc_;
     static constexpr int kPerCrossing = 512;
     std::vector<double> table_;
+};
+
+// The same kernel tabulated per fractional phase (nearest of `phases` phases, each normalised to
+// unity DC gain): a plain dot product per output sample, for fixed-cutoff conversions. With
+// 4096 phases the timing error is < 1.3e-4 sample (≈ −85 dB at a quarter of the sample rate).
+class PolyphaseInterpolator {
+public:
+    PolyphaseInterpolator(double cutoff, int zero_crossings = 12, int phases = 4096);
+    double at(const double* x, long n, double u) const;
+
+private:
+    int taps_, half_, phases_;
+    std::vector<double> table_;  // phases_+1 rows of taps_
 };
 
 // Converts uniformly sampled `x` from fs_in to fs_out (any ratio). The output has
