@@ -82,6 +82,11 @@ if command -v sox >/dev/null; then
   sox -D -n -r 16000 -c 1 -b 16 "$T/silence.wav" trim 0 0.5 2>/dev/null  # -D: no dither, true zeros
   "$G" formants "$T/silence.wav" -o "$T/sil.csv" 2>"$T/err" && awk -F, 'NR>1 && $3 != "" { exit 1 }' "$T/sil.csv" && ok || bad "silence: a valid empty track"
 fi
+# Stereo FLAC at another rate: channel 1 is analysed (the second channel here is silence).
+if command -v sox >/dev/null; then
+  sox -M "$T/uni.wav" "$T/silence.wav" -r 22050 "$T/stereo.flac" 2>/dev/null
+  "$G" formants "$T/stereo.flac" -o "$T/st.csv" && awk -F, 'NR==20 { exit !($3 > 400 && $3 < 600) }' "$T/st.csv" && ok || bad "stereo FLAC: channel 1 tracked"
+fi
 # A WAV truncated in its data: whatever libsndfile recovers is tracked, or a clean error; never a crash.
 head -c 20000 "$T/uni.wav" >"$T/cut_data.wav"
 "$G" formants "$T/cut_data.wav" -o "$T/cut.csv" 2>"$T/err"; rc=$?
