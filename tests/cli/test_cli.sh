@@ -84,7 +84,7 @@ if command -v sox >/dev/null; then
 fi
 # Stereo FLAC at another rate: channel 1 is analysed (the second channel here is silence).
 if command -v sox >/dev/null; then
-  sox -M "$T/uni.wav" "$T/silence.wav" -r 22050 "$T/stereo.flac" 2>/dev/null
+  sox "$T/uni.wav" -r 22050 "$T/stereo.flac" remix 1 1v0 2>/dev/null
   "$G" formants "$T/stereo.flac" -o "$T/st.csv" && awk -F, 'NR==20 { exit !($3 > 400 && $3 < 600) }' "$T/st.csv" && ok || bad "stereo FLAC: channel 1 tracked"
 fi
 # A WAV truncated in its data: whatever libsndfile recovers is tracked, or a clean error; never a crash.
