@@ -1,1 +1,11 @@
-# glossa_biomech: the FEM tongue in its vocal tract (issue 4). Not built yet.
+# glossa_biomech: the FEM tongue in its vocal tract (issue 4; Payan & Perrier 1997, Perrier et al.
+# 2003, Buchaillard et al. 2009). Never includes acoustics/ (see docs/architecture.md).
+add_library(glossa_biomech
+  Mesh.cpp
+  Material.cpp
+  Hyperelastic.cpp
+  FemBody.cpp
+  StaticSolver.cpp
+)
+target_include_directories(glossa_biomech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glossa_biomech PUBLIC glossa_core Eigen3::Eigen PRIVATE glossa_warnings)

@@ -1,0 +1,64 @@
+// FemBody: the elastic body's internal forces and tangent stiffness in the total Lagrangian
+// formulation (Bathe 1996, ch. 6; Belytschko et al. 2000, ch. 4): bilinear quadrilaterals,
+// isochoric stress at 2×2 Gauss points, volumetric stress at the element centre (selective
+// reduced integration: no volumetric locking at ν → 0.5), plane strain, slice thickness t.
+// The sparse pattern of the tangent is built once; every assembly only writes values.
+// Degrees of freedom: x = [x₀, y₀, x₁, y₁, …], current node positions in metres.
+#pragma once
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "glossa/biomech/Material.h"
+#include "glossa/biomech/Mesh.h"
+
+namespace glossa::biomech {
+
+using Vector = Eigen::VectorXd;
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+class FemBody {
+public:
+    FemBody(Mesh mesh, Material material);
+
+    const Mesh& mesh() const { return mesh_; }
+    const Material& material() const { return material_; }
+    int dofs() const { return 2 * mesh_.nodeCount(); }
+    Vector referencePositions() const;
+
+    // Per-element stiffness factor (≥ 1; muscle activation stiffens tissue). Default 1.
+    void setStiffening(const std::vector<double>& factor);
+
+    // Internal forces f(x) (N) and, when K is given, the tangent ∂f/∂x written into the fixed
+    // pattern. Returns false, with the element's index in *inverted, when an element has
+    // J ≤ 0 at an integration point (then f and K are not valid).
+    bool internalForces(const Vector& x, Vector& f, SparseMatrix* K, int* inverted = nullptr) const;
+    double strainEnergy(const Vector& x) const;  // J
+
+    // A matrix with the tangent's sparsity pattern (zero values), for solvers to analyse once.
+    const SparseMatrix& pattern() const { return pattern_; }
+    Vector lumpedMass() const;  // per dof, kg (row-sum lumping: ρ·t·∫N_a dA)
+
+private:
+    struct Point {                       // one integration point of one element
+        Eigen::Matrix<double, 4, 2> dN;  // ∂N_a/∂X
+        double weight;                   // Gauss weight · det(∂X/∂ξ) · t
+    };
+    struct ElementData {
+        std::array<Point, 4> gauss;
+        Point centre;
+        std::array<int, 64> slot;        // position of each 8×8 entry in the sparse values
+    };
+    template <class Law>
+    bool element(int e, const Vector& x, Vector& f, SparseMatrix* K, double* energy) const;
+
+    Mesh mesh_;
+    Material material_;
+    std::vector<ElementData> data_;
+    std::vector<double> stiffening_;
+    SparseMatrix pattern_;
+};
+
+}  // namespace glossa::biomech
