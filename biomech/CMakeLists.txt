@@ -6,6 +6,8 @@ add_library(glossa_biomech
   Hyperelastic.cpp
   FemBody.cpp
   StaticSolver.cpp
+  TongueModel.cpp
 )
 target_include_directories(glossa_biomech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glossa_biomech PUBLIC glossa_core Eigen3::Eigen PRIVATE glossa_warnings)
+target_link_libraries(glossa_biomech PUBLIC glossa_core Eigen3::Eigen PRIVATE glossa_warnings nlohmann_json::nlohmann_json)
+target_compile_definitions(glossa_biomech PRIVATE GLOSSA_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -20,9 +20,14 @@ add_executable(test_acoustics
 target_link_libraries(test_acoustics PRIVATE glossa_test_support glossa_acoustics GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_acoustics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(test_biomech biomech/test_fem.cpp)
+add_executable(test_biomech biomech/test_fem.cpp biomech/test_tongue_model.cpp)
 target_link_libraries(test_biomech PRIVATE glossa_biomech GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_biomech DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The shipped tongue model is exactly what the conversion program makes from the reference data.
+add_test(NAME tongue_model_is_reproducible
+         COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/tools/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")
+set_tests_properties(tongue_model_is_reproducible PROPERTIES ENVIRONMENT "TMPDIR=/tmp")
 
 add_test(NAME cli_contracts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:glossa>
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -13,5 +13,6 @@ using Runner = std::function<int()>;
 Runner addTransferCommand(CLI::App& app);
 Runner addTubeCommand(CLI::App& app);
 Runner addFormantsCommand(CLI::App& app);
+Runner addModelCommand(CLI::App& app);
 
 }  // namespace glossa::tools

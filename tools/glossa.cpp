@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     add(addTransferCommand);
     add(addTubeCommand);
     add(addFormantsCommand);
+    add(addModelCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

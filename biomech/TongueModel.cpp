@@ -1,0 +1,123 @@
+#include "glossa/biomech/TongueModel.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "glossa/CsvTable.h"
+#include "glossa/InputError.h"
+
+namespace glossa::biomech {
+
+using nlohmann::json;
+
+Eigen::Vector2d TongueModel::position(const FiberPoint& p, const std::vector<Eigen::Vector2d>& x) const {
+    switch (p.kind) {
+        case FiberPoint::Kind::node: return x[p.node];
+        case FiberPoint::Kind::fixed: return p.fixed_m;
+        case FiberPoint::Kind::embedded: break;
+    }
+    const auto& q = mesh.quads[p.element];
+    const double s[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    Eigen::Vector2d r = Eigen::Vector2d::Zero();
+    for (int a = 0; a < 4; ++a) r += 0.25 * (1 + p.xi * s[a][0]) * (1 + p.eta * s[a][1]) * x[q[a]];
+    return r;
+}
+
+double TongueModel::fiberLength(const Fiber& f, const std::vector<Eigen::Vector2d>& x) const {
+    double l = 0;
+    for (size_t i = 1; i < f.points.size(); ++i) l += (position(f.points[i], x) - position(f.points[i - 1], x)).norm();
+    return l;
+}
+
+const Muscle* TongueModel::muscle(const std::string& name) const {
+    for (const auto& m : muscles)
+        if (m.name == name) return &m;
+    return nullptr;
+}
+
+std::string defaultTongueModelPath() { return GLOSSA_DATA_DIR "/tongue2d.json"; }
+
+namespace {
+
+// Line of a byte offset, for messages about a JSON document.
+int lineOf(const std::string& text, size_t offset) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + std::min(offset, text.size()), '\n'));
+}
+
+Eigen::Vector2d point(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+
+FiberPoint fiberPoint(const json& j, int nodes, int elements) {
+    FiberPoint p;
+    if (j.contains("node")) {
+        p.node = j.at("node").get<int>();
+        if (p.node < 0 || p.node >= nodes) throw std::out_of_range("fibre node out of range");
+    } else if (j.contains("element")) {
+        p.kind = FiberPoint::Kind::embedded;
+        p.element = j.at("element").get<int>();
+        p.xi = j.at("xi").get<double>();
+        p.eta = j.at("eta").get<double>();
+        if (p.element < 0 || p.element >= elements || std::abs(p.xi) > 1 + 1e-9 || std::abs(p.eta) > 1 + 1e-9)
+            throw std::out_of_range("embedded fibre point outside its element");
+    } else {
+        p.kind = FiberPoint::Kind::fixed;
+        p.fixed_m = point(j.at("fixed"));
+    }
+    return p;
+}
+
+TongueModel fromJson(const json& j) {
+    if (j.at("format").get<std::string>() != "glossa-tongue-2d") throw std::invalid_argument("not a glossa-tongue-2d file");
+    TongueModel m;
+    for (const auto& n : j.at("nodes")) m.mesh.nodes_m.push_back(point(n));
+    const int nn = m.mesh.nodeCount();
+    for (const auto& e : j.at("elements")) {
+        std::array<int, 4> q{};
+        for (int a = 0; a < 4; ++a) {
+            q[a] = e.at(a).get<int>();
+            if (q[a] < 0 || q[a] >= nn) throw std::out_of_range("element node out of range");
+        }
+        m.mesh.quads.push_back(q);
+    }
+    const int ne = m.mesh.elementCount();
+    m.fixed_nodes = j.at("fixed_nodes").get<std::vector<int>>();
+    m.hyoid_nodes = j.at("hyoid_nodes").get<std::vector<int>>();
+    for (const auto& mj : j.at("muscles")) {
+        Muscle mu;
+        mu.name = mj.at("name").get<std::string>();
+        mu.max_force_n = mj.at("max_force_n").get<double>();
+        mu.elements = mj.at("elements").get<std::vector<int>>();
+        for (const auto& fj : mj.at("fibers")) {
+            Fiber f;
+            for (const auto& pj : fj) f.points.push_back(fiberPoint(pj, nn, ne));
+            if (f.points.size() < 2) throw std::invalid_argument("a fibre needs two points");
+            mu.fibers.push_back(std::move(f));
+        }
+        m.muscles.push_back(std::move(mu));
+    }
+    for (const auto& wj : j.at("walls")) {
+        Wall w;
+        w.name = wj.at("name").get<std::string>();
+        for (const auto& p : wj.at("points")) w.points_m.push_back(point(p));
+        m.walls.push_back(std::move(w));
+    }
+    return m;
+}
+
+}  // namespace
+
+TongueModel readTongueModel(const std::string& path) {
+    const std::string text = readTextFile(path);
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw InputError(path, lineOf(text, e.byte), "not valid JSON");
+    }
+    try {
+        return fromJson(j);
+    } catch (const std::exception& e) {
+        throw InputError(path, 0, std::string("not a valid tongue model: ") + e.what());
+    }
+}
+
+}  // namespace glossa::biomech

@@ -1,0 +1,61 @@
+// TongueModel: the 2D tongue as glossa simulates it — mesh, tissue, muscles (macrofibres and
+// element regions), boundary conditions and walls — read from the model file that
+// tools/make_tongue_model.py builds from the GIPSA-lab data (docs/tongue-model.md).
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "glossa/biomech/Material.h"
+#include "glossa/biomech/Mesh.h"
+
+namespace glossa::biomech {
+
+// A point of a macrofibre: a mesh node, a point embedded in an element (natural coordinates,
+// moving with it), or a fixed anchor on a bone (styloid process, hyoid, mandible).
+struct FiberPoint {
+    enum class Kind { node, embedded, fixed };
+    Kind kind = Kind::node;
+    int node = -1;
+    int element = -1;
+    double xi = 0, eta = 0;
+    Eigen::Vector2d fixed_m = Eigen::Vector2d::Zero();
+};
+
+struct Fiber {
+    std::vector<FiberPoint> points;  // origin → insertion
+};
+
+struct Muscle {
+    std::string name;
+    double max_force_n = 0;        // the 3D model's maximal force (gipsa-tongue3d README)
+    std::vector<int> elements;     // the region that stiffens when the muscle is active
+    std::vector<Fiber> fibers;
+};
+
+struct Wall {
+    std::string name;
+    std::vector<Eigen::Vector2d> points_m;  // polyline
+};
+
+struct TongueModel {
+    Mesh mesh;
+    Material material;
+    std::vector<int> fixed_nodes;  // attached to the mandible (jaw fixed)
+    std::vector<int> hyoid_nodes;  // attached to the hyoid bone (on springs)
+    std::vector<Muscle> muscles;
+    std::vector<Wall> walls;
+
+    Eigen::Vector2d position(const FiberPoint& p, const std::vector<Eigen::Vector2d>& x) const;
+    double fiberLength(const Fiber& f, const std::vector<Eigen::Vector2d>& x) const;
+    const Muscle* muscle(const std::string& name) const;
+};
+
+// Reads a model file; any problem is an InputError at FILE:LINE.
+TongueModel readTongueModel(const std::string& path);
+
+// The model shipped with glossa (biomech/data/tongue2d.json).
+std::string defaultTongueModelPath();
+
+}  // namespace glossa::biomech

@@ -1,0 +1,70 @@
+// The shipped 2D tongue model (biomech/data/tongue2d.json) and its reader.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "glossa/InputError.h"
+#include "glossa/biomech/FemBody.h"
+#include "glossa/biomech/TongueModel.h"
+
+using namespace glossa::biomech;
+
+namespace {
+
+TEST(TongueModel, ShippedModelHasTheGipsaMidSagittalGeometry) {
+    const TongueModel m = readTongueModel(defaultTongueModelPath());
+    EXPECT_EQ(m.mesh.nodeCount(), 120);    // gipsa-tongue3d/README.md: 120 nodes,
+    EXPECT_EQ(m.mesh.elementCount(), 102); // 102 quadrilaterals,
+    EXPECT_NEAR(m.mesh.area(m.mesh.nodes_m) * 1e4, 28.3, 0.05);  // 28.3 cm² in all
+    for (int e = 0; e < m.mesh.elementCount(); ++e) EXPECT_GT(m.mesh.elementArea(e, m.mesh.nodes_m), 0) << e;
+    EXPECT_NO_THROW(FemBody(m.mesh, m.material));  // every element valid and counter-clockwise
+    EXPECT_EQ(m.fixed_nodes.size(), 7u);
+    EXPECT_EQ(m.hyoid_nodes.size(), 4u);
+    ASSERT_EQ(m.walls.size(), 1u);
+    EXPECT_GT(m.walls[0].points_m.size(), 20u);
+}
+
+// The 2D muscle set of issue 4, each with fibres and a stiffening region; every styloglossus
+// fibre ends at the styloid process (upstream order: insertion → styloid), a fixed point behind
+// and above the tongue.
+TEST(TongueModel, HasTheTwoDimensionalMuscleSet) {
+    const TongueModel m = readTongueModel(defaultTongueModelPath());
+    for (const char* name : {"GGP", "GGA", "HG", "STY", "VERT", "SL", "IL", "GGM", "GH", "MH"}) {
+        const Muscle* mu = m.muscle(name);
+        ASSERT_NE(mu, nullptr) << name;
+        EXPECT_FALSE(mu->fibers.empty()) << name;
+        EXPECT_FALSE(mu->elements.empty()) << name;
+        EXPECT_GT(mu->max_force_n, 0) << name;
+        for (const auto& f : mu->fibers) EXPECT_GT(m.fiberLength(f, m.mesh.nodes_m), 0.005) << name;
+    }
+    double back = 1e9, top = -1e9;
+    for (const auto& p : m.mesh.nodes_m) { back = std::min(back, p.x()); top = std::max(top, p.y()); }
+    for (const auto& f : m.muscle("STY")->fibers) {
+        const FiberPoint& styloid = f.points.back();
+        ASSERT_EQ(styloid.kind, FiberPoint::Kind::fixed);
+        EXPECT_LT(styloid.fixed_m.x(), back);
+        EXPECT_GT(styloid.fixed_m.y(), top);
+    }
+}
+
+TEST(TongueModel, BadFilesAreInputErrors) {
+    const std::string path = "/tmp/glossa_bad_model.json";
+    {
+        std::ofstream out(path);
+        out << "{\n \"format\": \"glossa-tongue-2d\",\n \"nodes\": [[0, 0],\n   [1, oops]]\n}\n";
+    }
+    try {
+        readTongueModel(path);
+        FAIL() << "accepted invalid JSON";
+    } catch (const glossa::InputError& e) {
+        EXPECT_EQ(e.line(), 4);
+    }
+    {
+        std::ofstream out(path);
+        out << "{\"format\": \"glossa-tongue-2d\", \"nodes\": [[0,0]], \"elements\": [[0,1,2,3]]}";
+    }
+    EXPECT_THROW(readTongueModel(path), glossa::InputError);
+    EXPECT_THROW(readTongueModel("/nonexistent/model.json"), glossa::InputError);
+}
+
+}  // namespace

@@ -1,0 +1,97 @@
+// glossa model [--model FILE] [--svg OUT.svg]
+// Summary of the tongue model (nodes, elements, area, muscles with rest lengths) and a drawing
+// of the mesh with its muscles' fibres, fixed and hyoid nodes and the vocal-tract walls.
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "Commands.h"
+#include "glossa/AtomicFile.h"
+#include "glossa/biomech/TongueModel.h"
+
+namespace glossa::tools {
+
+namespace {
+
+struct ModelOptions {
+    std::string model = biomech::defaultTongueModelPath(), svg;
+};
+
+const std::map<std::string, std::string> kMuscleColour = {
+    {"GGP", "#d62728"}, {"GGM", "#ff7f0e"}, {"GGA", "#e377c2"}, {"STY", "#2ca02c"}, {"HG", "#17becf"},
+    {"IL", "#bcbd22"}, {"SL", "#9467bd"}, {"VERT", "#8c564b"}, {"GH", "#7f7f7f"}, {"MH", "#f7b6d2"}};
+
+std::string svgDrawing(const biomech::TongueModel& m) {
+    const auto& x = m.mesh.nodes_m;
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    auto extend = [&](const Eigen::Vector2d& p) {
+        x0 = std::min(x0, p.x()); x1 = std::max(x1, p.x()); y0 = std::min(y0, p.y()); y1 = std::max(y1, p.y());
+    };
+    for (const auto& p : x) extend(p);
+    for (const auto& w : m.walls) for (const auto& p : w.points_m) extend(p);
+    for (const auto& mu : m.muscles) for (const auto& f : mu.fibers) for (const auto& p : f.points) extend(m.position(p, x));
+    const double pad = 0.005, s = 1000;  // mm
+    std::ostringstream o;
+    o.precision(4);
+    auto X = [&](double v) { return (v - x0 + pad) * s; };
+    auto Y = [&](double v) { return (y1 - v + pad) * s; };  // SVG y grows downwards
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << (x1 - x0 + 2 * pad) * s << " " << (y1 - y0 + 2 * pad) * s
+      << "\" width=\"" << 8 * (x1 - x0 + 2 * pad) * s << "\" height=\"" << 8 * (y1 - y0 + 2 * pad) * s << "\">\n"
+      << "<title>glossa tongue model (mm; x towards the lips, y up)</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    for (const auto& q : m.mesh.quads) {
+        o << "<polygon fill=\"#f4d9d0\" stroke=\"#555\" stroke-width=\"0.1\" points=\"";
+        for (int a = 0; a < 4; ++a) o << X(x[q[a]].x()) << "," << Y(x[q[a]].y()) << " ";
+        o << "\"/>\n";
+    }
+    for (const auto& w : m.walls) {
+        o << "<polyline fill=\"none\" stroke=\"#1f3a93\" stroke-width=\"0.6\" points=\"";
+        for (const auto& p : w.points_m) o << X(p.x()) << "," << Y(p.y()) << " ";
+        o << "\"><title>" << w.name << "</title></polyline>\n";
+    }
+    for (const auto& mu : m.muscles) {
+        const auto it = kMuscleColour.find(mu.name);
+        for (const auto& f : mu.fibers) {
+            o << "<polyline fill=\"none\" stroke=\"" << (it == kMuscleColour.end() ? "black" : it->second)
+              << "\" stroke-width=\"0.25\" points=\"";
+            for (const auto& p : f.points) { const auto r = m.position(p, x); o << X(r.x()) << "," << Y(r.y()) << " "; }
+            o << "\"><title>" << mu.name << "</title></polyline>\n";
+        }
+    }
+    for (int n : m.fixed_nodes) o << "<rect x=\"" << X(x[n].x()) - 0.6 << "\" y=\"" << Y(x[n].y()) - 0.6 << "\" width=\"1.2\" height=\"1.2\" fill=\"black\"><title>fixed (mandible)</title></rect>\n";
+    for (int n : m.hyoid_nodes) o << "<circle cx=\"" << X(x[n].x()) << "\" cy=\"" << Y(x[n].y()) << "\" r=\"0.7\" fill=\"#2ca02c\"><title>hyoid spring</title></circle>\n";
+    int k = 0;
+    for (const auto& [name, colour] : kMuscleColour)
+        o << "<text x=\"2\" y=\"" << 4 + 3.5 * k++ << "\" font-size=\"3\" fill=\"" << colour << "\">" << name << "</text>\n";
+    o << "</svg>\n";
+    return o.str();
+}
+
+}  // namespace
+
+Runner addModelCommand(CLI::App& app) {
+    auto opt = std::make_shared<ModelOptions>();
+    CLI::App* sub = app.add_subcommand("model", "Summary and drawing of the biomechanical tongue model");
+    sub->add_option("--model", opt->model, "model file (glossa-tongue-2d JSON)")->capture_default_str();
+    sub->add_option("--svg", opt->svg, "write a drawing of the model: mesh, muscle fibres, walls");
+    sub->footer("Rest lengths are those of each muscle's longest macrofibre. Model: docs/tongue-model.md.");
+    return [opt]() {
+        const biomech::TongueModel m = biomech::readTongueModel(opt->model);
+        const auto& x = m.mesh.nodes_m;
+        const double area = m.mesh.area(x);
+        std::printf("model %s\n", opt->model.c_str());
+        std::printf("nodes %d, elements %d, mid-sagittal area %.2f cm2, thickness %.0f mm\n", m.mesh.nodeCount(),
+                    m.mesh.elementCount(), area * 1e4, m.mesh.thickness_m * 1e3);
+        std::printf("fixed nodes (mandible) %zu, hyoid nodes (springs) %zu\n", m.fixed_nodes.size(), m.hyoid_nodes.size());
+        std::printf("muscle,fibers,elements,max_force_n,rest_length_mm\n");
+        for (const auto& mu : m.muscles) {
+            double longest = 0;
+            for (const auto& f : mu.fibers) longest = std::max(longest, m.fiberLength(f, x));
+            std::printf("%s,%zu,%zu,%.1f,%.1f\n", mu.name.c_str(), mu.fibers.size(), mu.elements.size(), mu.max_force_n, longest * 1e3);
+        }
+        for (const auto& w : m.walls) std::printf("wall %s: %zu points\n", w.name.c_str(), w.points_m.size());
+        if (!opt->svg.empty()) writeTextFileAtomically(opt->svg, svgDrawing(m));
+        return static_cast<int>(kOk);
+    };
+}
+
+}  // namespace glossa::tools

@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""make_tongue_model.py — builds glossa's 2D tongue model file from the GIPSA-lab 3D tongue.
+
+    make_tongue_model.py SHARED_REFERENCE_DIR OUT.json
+
+Reproducible conversion, standard library only (no hand edits of the output; see
+docs/tongue-model.md). Source: ../shared/reference/gipsa-tongue3d/ (Buchaillard, Perrier &
+Payan 2009; Gérard et al. 2006; ArtiSynth port), the mid-sagittal plane y = 0 of the 3D mesh:
+
+  1. nodes with y = 0 and the hexahedron faces lying in that plane become the 2D mesh;
+  2. the glossa head frame: x = 0.13 m − x_GIPSA (x grows towards the lips), y = z_GIPSA (up);
+  3. muscles: one per base name (left side + SL); an element belongs to a muscle when a
+     hexahedron of that muscle touches its face, or (lateral muscles: HG, VERT, IL, STY) when
+     one of the muscle's projected fibre points lies in it; fibre points that are mid-sagittal nodes stay
+     nodes, other points are projected onto the plane and embedded in the quad that contains
+     them (natural coordinates), and points outside the tongue (styloid process, hyoid and
+     mandible attachments) become fixed anchors;
+  4. nodes attached to the mandible are fixed (jaw fixed); nodes attached to the hyoid hang on
+     springs; the palate–velum–pharynx surface cut at y = 0 becomes the upper/posterior wall.
+"""
+import csv, json, math, os, sys
+
+X_REF = 0.13  # m: glossa x = X_REF − x_GIPSA
+
+def to2d(p):
+    return (round(X_REF - p[0], 9), round(p[2], 9))
+
+def read(ref):
+    g = os.path.join(ref, "gipsa-tongue3d")
+    nodes = {int(r["id"]): (float(r["x_m"]), float(r["y_m"]), float(r["z_m"])) for r in csv.DictReader(open(os.path.join(g, "nodes.csv")))}
+    hexes = {int(r["id"]): [int(r[f"n{i}"]) for i in range(1, 9)] for r in csv.DictReader(open(os.path.join(g, "hexes.csv")))}
+    muscles = json.load(open(os.path.join(g, "muscles.json")))
+    verts, faces = [], []
+    for line in open(os.path.join(g, "palate.obj")):
+        t = line.split()
+        if t and t[0] == "v": verts.append(tuple(float(v) for v in t[1:4]))
+        if t and t[0] == "f": faces.append([int(v.split("/")[0]) - 1 for v in t[1:]])
+    return nodes, hexes, muscles, verts, faces
+
+HEX_FACES = [(0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)]
+
+def midsagittal_mesh(nodes, hexes):
+    mid = sorted(i for i, p in nodes.items() if p[1] == 0.0)
+    index = {n: k for k, n in enumerate(mid)}
+    pts = [to2d(nodes[n]) for n in mid]
+    quads, owners = {}, {}
+    for h, ns in sorted(hexes.items()):
+        for f in HEX_FACES:
+            q = [ns[i] for i in f]
+            if all(n in index for n in q):
+                key = tuple(sorted(q))
+                owners.setdefault(key, []).append(h)
+                if key not in quads:
+                    local = [index[n] for n in q]
+                    if signed_area([pts[i] for i in local]) < 0: local.reverse()  # counter-clockwise
+                    quads[key] = local
+    keys = sorted(quads, key=lambda k: quads[k])
+    return mid, index, pts, [quads[k] for k in keys], [owners[k] for k in keys]
+
+def signed_area(poly):
+    return 0.5 * sum(poly[i][0] * poly[(i + 1) % len(poly)][1] - poly[(i + 1) % len(poly)][0] * poly[i][1] for i in range(len(poly)))
+
+def natural_coords(quad_pts, p):
+    """(ξ, η) of p in a bilinear quad by Newton's method; None when it does not converge."""
+    xi = eta = 0.0
+    for _ in range(30):
+        N = [0.25 * (1 + xi * a) * (1 + eta * b) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+        dxi = [0.25 * a * (1 + eta * b) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+        deta = [0.25 * b * (1 + xi * a) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+        x = sum(N[k] * quad_pts[k][0] for k in range(4)) - p[0]
+        y = sum(N[k] * quad_pts[k][1] for k in range(4)) - p[1]
+        j11 = sum(dxi[k] * quad_pts[k][0] for k in range(4)); j12 = sum(deta[k] * quad_pts[k][0] for k in range(4))
+        j21 = sum(dxi[k] * quad_pts[k][1] for k in range(4)); j22 = sum(deta[k] * quad_pts[k][1] for k in range(4))
+        det = j11 * j22 - j12 * j21
+        if abs(det) < 1e-18: return None
+        dx = (j22 * x - j12 * y) / det; dy = (-j21 * x + j11 * y) / det
+        xi -= dx; eta -= dy
+        if abs(dx) + abs(dy) < 1e-12: return (xi, eta)
+    return None
+
+def embed(pts, quads, p, tol=1e-6):
+    best = None
+    for e, q in enumerate(quads):
+        nc = natural_coords([pts[i] for i in q], p)
+        if nc is None: continue
+        out = max(abs(nc[0]), abs(nc[1])) - 1
+        if out <= tol: return e, nc
+        if best is None or out < best[0]: best = (out, e, nc)
+    return None if best is None else (best[1], best[2], best[0])
+
+def fibre_point(n, nodes, index, pts, quads, bones, styloid):
+    if n in index: return {"node": index[n]}
+    p3 = nodes.get(n)
+    if p3 is None:  # the styloid process, outside the tongue
+        s = styloid[str(n)]
+        return {"fixed": list(to2d(s))}
+    p = to2d(p3)
+    hit = embed(pts, quads, p)
+    if hit is not None and len(hit) == 2:
+        e, (xi, eta) = hit
+        return {"element": e, "xi": round(xi, 9), "eta": round(eta, 9)}
+    if n in bones: return {"fixed": list(p)}  # a bone attachment off the mid-sagittal mesh
+    e, (xi, eta), _ = hit  # a lateral tongue point projected just outside: nearest element, clamped
+    return {"element": e, "xi": max(-1.0, min(1.0, round(xi, 9))), "eta": max(-1.0, min(1.0, round(eta, 9)))}
+
+def slice_palate(verts, faces):
+    segs = []
+    for f in faces:
+        ring = [verts[i] for i in f]
+        cut = []
+        for a, b in zip(ring, ring[1:] + ring[:1]):
+            if (a[1] < 0) != (b[1] < 0):
+                t = a[1] / (a[1] - b[1])
+                cut.append((a[0] + t * (b[0] - a[0]), a[2] + t * (b[2] - a[2])))
+        if len(cut) == 2: segs.append(cut)
+    # Chain the segments into one polyline (nearest-end greedy walk from the front end).
+    pts2 = [tuple(to2d((p[0], 0, p[1]))) for s in segs for p in s]
+    chain = [max(pts2, key=lambda p: p[0])]
+    remaining = [[tuple(to2d((p[0], 0, p[1]))) for p in s] for s in segs]
+    while remaining:
+        last = chain[-1]
+        k, end = min(((k, e) for k in range(len(remaining)) for e in (0, 1)),
+                     key=lambda ke: math.dist(remaining[ke[0]][ke[1]], last))
+        s = remaining.pop(k)
+        nxt = s[1 - end]
+        if math.dist(s[end], last) > 0.01: break  # a separate piece: stop at the first gap
+        if math.dist(nxt, last) > 1e-7: chain.append(nxt)
+    return [[round(x, 9), round(y, 9)] for x, y in chain]
+
+def main():
+    if len(sys.argv) != 3: sys.exit(__doc__)
+    ref, out = sys.argv[1], sys.argv[2]
+    nodes, hexes, mus, verts, faces = read(ref)
+    mid, index, pts, quads, owners = midsagittal_mesh(nodes, hexes)
+    jaw = set(mus["jaw_attachment_nodes"]); hyoid = set(mus["hyoid_attachment_nodes"])
+    bones = jaw | hyoid
+    muscles = []
+    for m in mus["muscles"]:
+        name = m["name"]
+        if not (name.endswith("_L") or name == "SL"): continue
+        base = name[:-2] if name.endswith("_L") else name
+        if base == "TRANS": continue  # no 2D counterpart (tongue2d.md)
+        hexset = set(m["elements"])
+        elems = [e for e, hs in enumerate(owners) if hexset.intersection(hs)]
+        fibres = []
+        for f in m["fibers"]:
+            fp = [fibre_point(n, nodes, index, pts, quads, bones, mus["styloid_nodes"]) for n in f]
+            if fp not in fibres: fibres.append(fp)  # in-plane fibres appear on both sides
+        embedded = {p["element"] for f in fibres for p in f if "element" in p}
+        elems = sorted(set(elems) | embedded)
+        muscles.append({"name": base, "max_force_n": m["max_force_N"], "elements": elems, "fibers": fibres})
+    model = {
+        "format": "glossa-tongue-2d", "version": 1,
+        "source": "GIPSA-lab 3D tongue (Buchaillard, Perrier & Payan 2009), mid-sagittal plane; tools/make_tongue_model.py",
+        "frame": "metres; x = 0.13 - x_GIPSA (towards the lips), y = z_GIPSA (up)",
+        "nodes": [list(p) for p in pts],
+        "elements": quads,
+        "fixed_nodes": sorted(index[n] for n in jaw if n in index),
+        "hyoid_nodes": sorted(index[n] for n in hyoid if n in index),
+        "muscles": muscles,
+        "walls": [{"name": "palate_velum_pharynx", "points": slice_palate(verts, faces)}],
+    }
+    tmp = out + ".tmp"
+    with open(tmp, "w") as fh: json.dump(model, fh, indent=1)
+    os.replace(tmp, out)
+    print(f"{out}: {len(pts)} nodes, {len(quads)} elements, {len(muscles)} muscles, "
+          f"{len(model['fixed_nodes'])} fixed, {len(model['hyoid_nodes'])} hyoid, wall {len(model['walls'][0]['points'])} points")
+
+main()
