@@ -44,24 +44,28 @@ std::string svgDrawing(const biomech::TongueModel& m) {
         o << "\"/>\n";
     }
     for (const auto& w : m.walls) {
-        o << "<polyline fill=\"none\" stroke=\"#1f3a93\" stroke-width=\"0.6\" points=\"";
-        for (const auto& p : w.points_m) o << X(p.x()) << "," << Y(p.y()) << " ";
-        o << "\"><title>" << w.name << "</title></polyline>\n";
+        o << "<path fill=\"none\" stroke=\"#1f3a93\" stroke-width=\"0.6\" d=\"";
+        for (size_t i = 0; i < w.points_m.size(); ++i) o << (i ? " L" : "M") << X(w.points_m[i].x()) << "," << Y(w.points_m[i].y());
+        o << "\"><title>" << w.name << "</title></path>\n";
     }
     for (const auto& mu : m.muscles) {
         const auto it = kMuscleColour.find(mu.name);
         for (const auto& f : mu.fibers) {
-            o << "<polyline fill=\"none\" stroke=\"" << (it == kMuscleColour.end() ? "black" : it->second)
-              << "\" stroke-width=\"0.25\" points=\"";
-            for (const auto& p : f.points) { const auto r = m.position(p, x); o << X(r.x()) << "," << Y(r.y()) << " "; }
-            o << "\"><title>" << mu.name << "</title></polyline>\n";
+            o << "<path fill=\"none\" stroke=\"" << (it == kMuscleColour.end() ? "black" : it->second)
+              << "\" stroke-width=\"0.25\" d=\"";
+            for (size_t i = 0; i < f.points.size(); ++i) {
+                const auto r = m.position(f.points[i], x);
+                o << (i ? " L" : "M") << X(r.x()) << "," << Y(r.y());
+            }
+            o << "\"><title>" << mu.name << "</title></path>\n";
         }
     }
     for (int n : m.fixed_nodes) o << "<rect x=\"" << X(x[n].x()) - 0.6 << "\" y=\"" << Y(x[n].y()) - 0.6 << "\" width=\"1.2\" height=\"1.2\" fill=\"black\"><title>fixed (mandible)</title></rect>\n";
     for (int n : m.hyoid_nodes) o << "<circle cx=\"" << X(x[n].x()) << "\" cy=\"" << Y(x[n].y()) << "\" r=\"0.7\" fill=\"#2ca02c\"><title>hyoid spring</title></circle>\n";
     int k = 0;
     for (const auto& [name, colour] : kMuscleColour)
-        o << "<text x=\"2\" y=\"" << 4 + 3.5 * k++ << "\" font-size=\"3\" fill=\"" << colour << "\">" << name << "</text>\n";
+        o << "<text x=\"1\" y=\"" << 3 + 2.5 * k++ << "\" font-family=\"sans-serif\" font-size=\"2\" fill=\"" << colour
+          << "\">" << name << "</text>\n";
     o << "</svg>\n";
     return o.str();
 }
