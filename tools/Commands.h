@@ -14,5 +14,6 @@ Runner addTransferCommand(CLI::App& app);
 Runner addTubeCommand(CLI::App& app);
 Runner addFormantsCommand(CLI::App& app);
 Runner addModelCommand(CLI::App& app);
+Runner addSimulateCommand(CLI::App& app);
 
 }  // namespace glossa::tools

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     add(addTubeCommand);
     add(addFormantsCommand);
     add(addModelCommand);
+    add(addSimulateCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -16,7 +16,9 @@ Payan 2009; Gérard et al. 2006; ArtiSynth port), the mid-sagittal plane y = 0 o
      them (natural coordinates), and points outside the tongue (styloid process, hyoid and
      mandible attachments) become fixed anchors;
   4. nodes attached to the mandible are fixed (jaw fixed); nodes attached to the hyoid hang on
-     springs; the palate–velum–pharynx surface cut at y = 0 becomes the upper/posterior wall.
+     springs; the palate–velum–pharynx surface cut at y = 0 becomes the upper/posterior wall,
+     one polyline from its front end to the pharynx (a short spur where the surface's front edge
+     folds back is dropped).
 """
 import csv, json, math, os, sys
 
@@ -113,19 +115,38 @@ def slice_palate(verts, faces):
                 t = a[1] / (a[1] - b[1])
                 cut.append((a[0] + t * (b[0] - a[0]), a[2] + t * (b[2] - a[2])))
         if len(cut) == 2: segs.append(cut)
-    # Chain the segments into one polyline (nearest-end greedy walk from the front end).
-    pts2 = [tuple(to2d((p[0], 0, p[1]))) for s in segs for p in s]
-    chain = [max(pts2, key=lambda p: p[0])]
-    remaining = [[tuple(to2d((p[0], 0, p[1]))) for p in s] for s in segs]
-    while remaining:
-        last = chain[-1]
-        k, end = min(((k, e) for k in range(len(remaining)) for e in (0, 1)),
-                     key=lambda ke: math.dist(remaining[ke[0]][ke[1]], last))
-        s = remaining.pop(k)
-        nxt = s[1 - end]
-        if math.dist(s[end], last) > 0.01: break  # a separate piece: stop at the first gap
-        if math.dist(nxt, last) > 1e-7: chain.append(nxt)
-    return [[round(x, 9), round(y, 9)] for x, y in chain]
+    # Chain the segments into polylines: a graph on the cut points (merged at 0.1 µm), walked
+    # from an end; the longest piece is the wall, oriented front (incisors) → back (pharynx).
+    key = lambda p: (round(p[0], 7), round(p[1], 7))
+    adj, coord = {}, {}
+    for a, b in segs:
+        ka, kb = key(a), key(b)
+        if ka == kb: continue
+        coord[ka], coord[kb] = a, b
+        adj.setdefault(ka, set()).add(kb); adj.setdefault(kb, set()).add(ka)
+    seen, pieces = set(), []
+    for start in sorted(adj, key=lambda k: (len(adj[k]) != 1, k)):
+        if start in seen: continue
+        piece, prev, cur = [start], None, start
+        seen.add(start)
+        while True:
+            nxt = [k for k in adj[cur] if k != prev and k not in seen]
+            if not nxt: break
+            prev, cur = cur, nxt[0]
+            seen.add(cur); piece.append(cur)
+        pieces.append(piece)
+    piece = max(pieces, key=len)
+    pts = [to2d((coord[k][0], 0, coord[k][1])) for k in piece]
+    if pts[0][0] < pts[-1][0]: pts.reverse()  # start at the front
+    # The surface's front edge folds back on itself: the cut starts with a spur of a few points
+    # that doubles back (a turn of more than 90°); drop it so the wall starts at its fold.
+    for i in range(1, min(6, len(pts) - 1)):
+        d1 = (pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1])
+        d2 = (pts[i + 1][0] - pts[i][0], pts[i + 1][1] - pts[i][1])
+        if d1[0] * d2[0] + d1[1] * d2[1] < 0:
+            pts = pts[i:]
+            break
+    return [[round(x, 9), round(y, 9)] for x, y in pts]
 
 def main():
     if len(sys.argv) != 3: sys.exit(__doc__)

@@ -1,0 +1,249 @@
+#include "glossa/biomech/TongueForces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace glossa::biomech {
+namespace {
+
+constexpr double kSign[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+
+// Nodes on the mesh boundary (edges that belong to one element only).
+std::vector<int> boundaryNodes(const Mesh& mesh) {
+    std::map<std::pair<int, int>, int> count;
+    for (const auto& q : mesh.quads)
+        for (int k = 0; k < 4; ++k) ++count[std::minmax(q[k], q[(k + 1) % 4])];
+    std::vector<int> nodes;
+    for (const auto& [edge, n] : count)
+        if (n == 1) { nodes.push_back(edge.first); nodes.push_back(edge.second); }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    return nodes;
+}
+
+}  // namespace
+
+TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settings) : model_(model), s_(settings) {
+    const auto& x0 = model.mesh.nodes_m;
+    for (const auto& mu : model.muscles) {
+        names_.push_back(mu.name);
+        double longest = 0;
+        for (const auto& f : mu.fibers) longest = std::max(longest, model.fiberLength(f, x0));
+        longest_.push_back(longest);
+        // ρ per fibre: the muscle's maximal force shared by its fibres, reached at A = saturation.
+        rho_.push_back(mu.max_force_n / mu.fibers.size() / (std::exp(s_.muscle.c_per_m * s_.muscle.saturation_m) - 1));
+        muscle_elements_.push_back(mu.elements);
+    }
+    for (size_t m = 0; m < model.muscles.size(); ++m)
+        for (const auto& f : model.muscles[m].fibers) {
+            FiberData fd{static_cast<int>(m), {}, model.fiberLength(f, x0), {}, {}, {}};
+            for (const auto& p : f.points) {
+                Point pt;
+                if (p.kind == FiberPoint::Kind::node) { pt.nodes = {p.node}; pt.w = {1.0}; }
+                else if (p.kind == FiberPoint::Kind::fixed) pt.fixed = p.fixed_m;
+                else
+                    for (int a = 0; a < 4; ++a) {
+                        pt.nodes.push_back(model.mesh.quads[p.element][a]);
+                        pt.w.push_back(0.25 * (1 + p.xi * kSign[a][0]) * (1 + p.eta * kSign[a][1]));
+                    }
+                std::vector<int> local;
+                for (int n : pt.nodes) {
+                    auto it = std::find(fd.dofs.begin(), fd.dofs.end(), 2 * n);
+                    if (it == fd.dofs.end()) { fd.dofs.push_back(2 * n); fd.dofs.push_back(2 * n + 1); it = fd.dofs.end() - 2; }
+                    local.push_back(static_cast<int>(it - fd.dofs.begin()));
+                }
+                fd.point_local.push_back(local);
+                fd.points.push_back(pt);
+            }
+            fibers_.push_back(std::move(fd));
+        }
+    surface_nodes_ = boundaryNodes(model.mesh);
+    for (int n : model.hyoid_nodes) hyoid_rest_.push_back(x0[n]);
+}
+
+int TongueForces::muscleIndex(const std::string& name) const {
+    auto it = std::find(names_.begin(), names_.end(), name);
+    return it == names_.end() ? -1 : static_cast<int>(it - names_.begin());
+}
+
+void TongueForces::patternEntries(std::vector<Eigen::Triplet<double>>& entries) const {
+    for (const auto& fd : fibers_)
+        for (int a : fd.dofs)
+            for (int b : fd.dofs) entries.emplace_back(a, b, 0.0);
+    for (int n = 0; n < model_.mesh.nodeCount(); ++n)
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) entries.emplace_back(2 * n + i, 2 * n + j, 0.0);
+}
+
+int TongueForces::slotOf(const SparseMatrix& m, int row, int col) {
+    const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
+    const int* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
+    const int* it = std::lower_bound(begin, end, row);
+    if (it == end || *it != row) throw std::logic_error("TongueForces: entry missing from the bound pattern");
+    return static_cast<int>(it - m.innerIndexPtr());
+}
+
+void TongueForces::bindPattern(const SparseMatrix& pattern) {
+    for (auto& fd : fibers_) {
+        fd.slot.clear();
+        for (int a : fd.dofs)
+            for (int b : fd.dofs) fd.slot.push_back(slotOf(pattern, a, b));
+    }
+    node_slot_.clear();
+    for (int n = 0; n < model_.mesh.nodeCount(); ++n)
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) node_slot_.push_back(slotOf(pattern, 2 * n + i, 2 * n + j));
+}
+
+Eigen::Vector2d TongueForces::position(const Point& p, const Vector& x) const {
+    Eigen::Vector2d r = p.fixed;
+    for (size_t k = 0; k < p.nodes.size(); ++k) r += p.w[k] * x.segment<2>(2 * p.nodes[k]);
+    return r;
+}
+
+void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
+                            SparseMatrix* dfdx, SparseMatrix* dfdv, double& tension) const {
+    const int n = static_cast<int>(fd.dofs.size()), np = static_cast<int>(fd.points.size());
+    // Length l, its gradient g = ∂l/∂x (local dofs) and Hessian H.
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(n), vl(n);
+    for (int a = 0; a < n; ++a) vl[a] = v[fd.dofs[a]];
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+    double l = 0;
+    std::vector<Eigen::Vector2d> p(np);
+    for (int i = 0; i < np; ++i) p[i] = position(fd.points[i], x);
+    for (int i = 0; i + 1 < np; ++i) {
+        const Eigen::Vector2d s = p[i + 1] - p[i];
+        const double len = s.norm();
+        if (len < 1e-12) continue;
+        l += len;
+        const Eigen::Vector2d t = s / len;
+        const Eigen::Matrix2d h = (Eigen::Matrix2d::Identity() - t * t.transpose()) / len;
+        // s = Σ_k w_k⁺ x_k − Σ_k w_k⁻ x_k: signed weights of the segment's nodes.
+        std::vector<std::pair<int, double>> terms;
+        for (size_t k = 0; k < fd.points[i + 1].nodes.size(); ++k) terms.emplace_back(fd.point_local[i + 1][k], fd.points[i + 1].w[k]);
+        for (size_t k = 0; k < fd.points[i].nodes.size(); ++k) terms.emplace_back(fd.point_local[i][k], -fd.points[i].w[k]);
+        for (const auto& [a, wa] : terms) {
+            g.segment<2>(a) += wa * t;
+            for (const auto& [b, wb] : terms) H.block<2, 2>(a, b) += wa * wb * h;
+        }
+    }
+    const MuscleLaw& ml = s_.muscle;
+    const double ldot = g.dot(vl);
+    const double lambda = fd.rest_m + lambda_offset * fd.rest_m / longest_[fd.muscle];
+    const double A = l - lambda + ml.mu_s * ldot;
+    if (A <= 0) { tension = 0; return; }
+    const double rho = rho_[fd.muscle], ex = std::exp(ml.c_per_m * A);
+    const double F0 = rho * (ex - 1), dF0 = rho * ml.c_per_m * ex;
+    // Hill-type force–velocity factor while shortening (u = −dl/dt > 0), 1 when lengthening.
+    double fv = 1, dfv = 0;  // dfv = d fv / d(dl/dt)
+    const double u = -ldot, vmax = ml.shortening_speed_max_per_s * fd.rest_m, k = ml.hill_k;
+    if (u > 0) {
+        if (u < vmax) {
+            const double num = 1 - u / vmax, den = 1 + u / (k * vmax);
+            fv = num / den;
+            dfv = -(-1 / vmax * den - num / (k * vmax)) / (den * den);  // d/d(ldot) = −d/du
+        } else {
+            fv = 0;
+        }
+    }
+    const double F = F0 * fv;
+    tension = F;
+    const Eigen::VectorXd Hv = H * vl;
+    for (int a = 0; a < n; ++a) f[fd.dofs[a]] -= F * g[a];
+    const Eigen::VectorXd dFdx = dF0 * fv * (g + ml.mu_s * Hv) + F0 * dfv * Hv;
+    const Eigen::VectorXd dFdv = (dF0 * fv * ml.mu_s + F0 * dfv) * g;
+    if (dfdx) {
+        double* val = dfdx->valuePtr();
+        for (int b = 0; b < n; ++b)      // column b
+            for (int a = 0; a < n; ++a)  // row a:  ∂f_a/∂x_b = −g_a ∂F/∂x_b − F H_ab
+                val[fd.slot[a * n + b]] -= g[a] * dFdx[b] + F * H(a, b);
+    }
+    if (dfdv) {
+        double* val = dfdv->valuePtr();
+        for (int b = 0; b < n; ++b)
+            for (int a = 0; a < n; ++a) val[fd.slot[a * n + b]] -= g[a] * dFdv[b];
+    }
+}
+
+// Signed distance to a wall polyline whose inner side (the tract, where the tongue is) is on the
+// left of its direction. Interior vertices use the pseudo-normal (mean of the two segment
+// normals); a point whose nearest wall point is an open end of the polyline has no contact.
+static bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p, double& depth,
+                            Eigen::Vector2d& normal) {
+    double best = 1e18;
+    size_t seg = 0;
+    double tpar = 0;
+    for (size_t i = 0; i + 1 < w.size(); ++i) {
+        const Eigen::Vector2d d = w[i + 1] - w[i];
+        const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        const double dist = (p - (w[i] + t * d)).squaredNorm();
+        if (dist < best) { best = dist; seg = i; tpar = t; }
+    }
+    auto segNormal = [&](size_t i) { const Eigen::Vector2d d = w[i + 1] - w[i]; return Eigen::Vector2d(-d.y(), d.x()).normalized(); };
+    Eigen::Vector2d foot = w[seg] + tpar * (w[seg + 1] - w[seg]);
+    normal = segNormal(seg);
+    if (tpar <= 0) {
+        if (seg == 0) return false;
+        normal = (segNormal(seg - 1) + segNormal(seg)).normalized();
+    } else if (tpar >= 1) {
+        if (seg + 2 == w.size()) return false;
+        normal = (segNormal(seg) + segNormal(seg + 1)).normalized();
+    }
+    depth = -(p - foot).dot(normal);
+    return depth > 0 && std::sqrt(best) < 0.01;
+}
+
+void TongueForces::addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Report* report) const {
+    for (const auto& wall : model_.walls)
+        for (int node : surface_nodes_) {
+            double depth;
+            Eigen::Vector2d normal;
+            if (!wallPenetration(wall.points_m, x.segment<2>(2 * node), depth, normal)) continue;
+            const double k = s_.contact_stiffness_n_m;
+            f.segment<2>(2 * node) += k * depth * normal;
+            if (dfdx) {
+                const Eigen::Matrix2d J = -k * normal * normal.transpose();
+                double* val = dfdx->valuePtr();
+                for (int i = 0; i < 2; ++i)
+                    for (int j = 0; j < 2; ++j) val[node_slot_[4 * node + 2 * i + j]] += J(i, j);
+            }
+            if (report) {
+                report->penetration_m = std::max(report->penetration_m, depth);
+                report->contact_force_n += k * depth;
+            }
+        }
+}
+
+void TongueForces::add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
+                       SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<double>* stiffening, Report* report) const {
+    std::vector<double> tension(names_.size(), 0.0);
+    for (const auto& fd : fibers_) {
+        double t = 0;
+        addFiber(fd, lambda_offset_m[fd.muscle], x, v, f, dfdx, dfdv, t);
+        tension[fd.muscle] += t;
+    }
+    for (size_t h = 0; h < model_.hyoid_nodes.size(); ++h) {
+        const int n = model_.hyoid_nodes[h];
+        f.segment<2>(2 * n) -= s_.hyoid_stiffness_n_m * (x.segment<2>(2 * n) - hyoid_rest_[h]);
+        if (dfdx) {
+            double* val = dfdx->valuePtr();
+            val[node_slot_[4 * n]] -= s_.hyoid_stiffness_n_m;
+            val[node_slot_[4 * n + 3]] -= s_.hyoid_stiffness_n_m;
+        }
+    }
+    if (report) *report = Report{};
+    addContact(x, f, dfdx, report);
+    if (stiffening) {  // the most active muscle covering an element sets its stiffness
+        stiffening->assign(model_.mesh.elementCount(), 1.0);
+        for (size_t m = 0; m < names_.size(); ++m) {
+            const double activation = std::min(1.0, tension[m] / model_.muscles[m].max_force_n);
+            for (int e : muscle_elements_[m])
+                (*stiffening)[e] = std::max((*stiffening)[e], 1 + (s_.muscle.max_stiffening - 1) * activation);
+        }
+    }
+    if (report) report->muscle_force_n = tension;
+}
+
+}  // namespace glossa::biomech

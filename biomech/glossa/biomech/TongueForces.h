@@ -1,0 +1,98 @@
+// TongueForces: every force on the tongue besides its elasticity, with analytic derivatives —
+//  - muscles: Feldman's λ-model along the macrofibres (Payan & Perrier 1997; tongue2d.md):
+//      A = l − λ + μ·dl/dt,  F = ρ·(exp(c·A) − 1) for A > 0, else 0,
+//    scaled by a Hill-type force–velocity factor while shortening; the tension F acts along
+//    every segment of the fibre, i.e. the generalised force is −F·∂l/∂x. Each fibre's λ is the
+//    muscle's λ scaled by its rest length over the muscle's longest (tongue2d.md), so the
+//    command is one λ per muscle, given as an offset from rest (negative = activation);
+//  - hyoid springs pulling the hyoid-attached nodes to their rest positions;
+//  - wall contact: a penalty force k·d along the wall's inner normal for a node that has
+//    penetrated the palate/velum/pharynx wall by d;
+//  - optional gravity.
+// Also the per-element stiffening of active muscle regions (Payan & Perrier 1997: E rises
+// linearly with activation from rest to ≈ 16× at maximal contraction).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "glossa/biomech/FemBody.h"
+#include "glossa/biomech/TongueModel.h"
+
+namespace glossa::biomech {
+
+struct MuscleLaw {
+    double c_per_m = 112;            // 0.112 mm⁻¹ (Payan & Perrier 1997)
+    double mu_s = 0.01;              // damping term of the activation, s
+    // ρ per muscle: F reaches the muscle's maximal force at A = saturation (25 mm: a command of
+    // −15 mm then gives ≈ 28 % of it at rest length). An assumption, see docs/tongue-model.md.
+    double saturation_m = 0.025;
+    // Hill force–velocity while shortening, f_v = (1 − u/v_max)/(1 + u/(k·v_max)), with v_max in
+    // rest lengths per second (≈ 10 L₀/s; Zajac 1989) and curvature k = 0.25 (Hill 1938).
+    double shortening_speed_max_per_s = 10;
+    double hill_k = 0.25;
+    double max_stiffening = 16;      // 15 kPa → 250 kPa (tongue2d.md)
+};
+
+struct ForceSettings {
+    MuscleLaw muscle;
+    double hyoid_stiffness_n_m = 400;    // per hyoid node (an assumption; Gérard 2006 used springs)
+    double contact_stiffness_n_m = 2e4;  // per node
+    bool gravity = false;
+};
+
+class TongueForces {
+public:
+    TongueForces(const TongueModel& model, const ForceSettings& settings);
+
+    const std::vector<std::string>& muscleNames() const { return names_; }
+    int muscleIndex(const std::string& name) const;  // -1 if unknown
+    double restLength_m(int muscle) const { return longest_[muscle]; }
+
+    struct Report {
+        double penetration_m = 0, contact_force_n = 0;
+        std::vector<double> muscle_force_n;  // summed fibre tension per muscle
+    };
+    // Every (row, column) that add() may write: merge these into the solver's pattern, then
+    // bind that pattern (add() writes straight into its value array).
+    void patternEntries(std::vector<Eigen::Triplet<double>>& entries) const;
+    void bindPattern(const SparseMatrix& pattern);
+
+    // Adds the forces at (x, v) for the muscle λ offsets (m, one per muscle) to f and their
+    // derivatives to dfdx, dfdv (matrices with the bound pattern; either may be null); sets the
+    // per-element stiffening factors; fills the report.
+    void add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
+             SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<double>* stiffening, Report* report) const;
+
+private:
+    struct Point {  // p = Σ w_k·x[node_k] + fixed
+        std::vector<int> nodes;
+        std::vector<double> w;
+        Eigen::Vector2d fixed = Eigen::Vector2d::Zero();
+    };
+    struct FiberData {
+        int muscle;
+        std::vector<Point> points;
+        double rest_m;
+        std::vector<int> dofs;                          // the fibre's distinct dofs
+        std::vector<std::vector<int>> point_local;      // per point: local index of each node's x dof
+        std::vector<int> slot;                          // dofs² positions in the bound pattern
+    };
+    Eigen::Vector2d position(const Point& p, const Vector& x) const;
+    void addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
+                  SparseMatrix* dfdx, SparseMatrix* dfdv, double& tension) const;
+    void addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Report* report) const;
+    static int slotOf(const SparseMatrix& m, int row, int col);
+
+    const TongueModel& model_;
+    ForceSettings s_;
+    std::vector<std::string> names_;
+    std::vector<double> longest_, rho_;
+    std::vector<FiberData> fibers_;
+    std::vector<std::vector<int>> muscle_elements_;
+    std::vector<int> surface_nodes_;
+    std::vector<Eigen::Vector2d> hyoid_rest_;
+    std::vector<int> node_slot_;  // per node: slots of its 2×2 diagonal block (xx, xy, yx, yy)
+    Vector mass_;
+};
+
+}  // namespace glossa::biomech

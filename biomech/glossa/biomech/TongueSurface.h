@@ -1,0 +1,22 @@
+// The tongue's free surface and EMA-like landmarks on it, from the rest mesh.
+// Contour: the boundary path of the mesh from the root (most posterior boundary node) over the
+// dorsum (the path through the highest node) to the tip (most anterior boundary node).
+// Landmarks, like EMA sensors glued on the mid-line: TT = the tip node; TB and TD = the contour
+// nodes nearest 20 mm and 40 mm of arc length behind the tip; TR = the root node.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "glossa/biomech/Mesh.h"
+
+namespace glossa::biomech {
+
+struct TongueSurface {
+    std::vector<int> contour;   // node indices, root → tip
+    std::array<int, 4> landmarks{};  // TT, TB, TD, TR node indices
+    static constexpr const char* kLandmarkNames[4] = {"TT", "TB", "TD", "TR"};
+};
+
+TongueSurface findTongueSurface(const Mesh& mesh);
+
+}  // namespace glossa::biomech

@@ -1,0 +1,122 @@
+// The tongue in motion (issue 4, criteria 2 and 3) and the derivatives of its forces.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "glossa/biomech/TongueSimulation.h"
+#include "glossa/biomech/TongueSurface.h"
+
+using namespace glossa;
+using namespace glossa::biomech;
+
+namespace {
+
+const TongueModel& model() {
+    static const TongueModel m = readTongueModel(defaultTongueModelPath());
+    return m;
+}
+
+// ∂f/∂x and ∂f/∂v of muscles (active, shortening and lengthening), hyoid springs and contact,
+// against central differences.
+TEST(TongueForces, JacobianMatchesFiniteDifferences) {
+    TongueForces forces(model(), ForceSettings{});
+    std::vector<Eigen::Triplet<double>> entries;
+    forces.patternEntries(entries);
+    const int n = 2 * model().mesh.nodeCount();
+    SparseMatrix P(n, n);
+    P.setFromTriplets(entries.begin(), entries.end());
+    P.makeCompressed();
+    forces.bindPattern(P);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Vector x(n), v(n);
+    for (int k = 0; k < model().mesh.nodeCount(); ++k) {
+        x.segment<2>(2 * k) = model().mesh.nodes_m[k] + Eigen::Vector2d(0.0, 0.0085);  // pushed up: some contact
+        v.segment<2>(2 * k) = Eigen::Vector2d(u(rng), u(rng)) * 0.02;
+    }
+    for (int d = 0; d < n; ++d) x[d] += 0.0005 * u(rng);
+    std::vector<double> lambda(forces.muscleNames().size());
+    for (auto& l : lambda) l = -0.012 + 0.006 * u(rng);
+    Vector f = Vector::Zero(n);
+    SparseMatrix Kx = P, Kv = P;
+    TongueForces::Report rep;
+    forces.add(x, v, lambda, f, &Kx, &Kv, nullptr, &rep);
+    ASSERT_GT(rep.contact_force_n, 0) << "the test state should touch the wall";
+    const Eigen::MatrixXd Dx(Kx), Dv(Kv);
+    const double h = 1e-8;
+    double worst_x = 0, worst_v = 0;
+    for (int c = 0; c < n; ++c) {
+        Vector xp = x, xm = x, vp = v, vm = v, fp = Vector::Zero(n), fm = Vector::Zero(n), gp = Vector::Zero(n), gm = Vector::Zero(n);
+        xp[c] += h; xm[c] -= h; vp[c] += h; vm[c] -= h;
+        forces.add(xp, v, lambda, fp, nullptr, nullptr, nullptr, nullptr);
+        forces.add(xm, v, lambda, fm, nullptr, nullptr, nullptr, nullptr);
+        forces.add(x, vp, lambda, gp, nullptr, nullptr, nullptr, nullptr);
+        forces.add(x, vm, lambda, gm, nullptr, nullptr, nullptr, nullptr);
+        worst_x = std::max(worst_x, (Dx.col(c) - (fp - fm) / (2 * h)).cwiseAbs().maxCoeff());
+        worst_v = std::max(worst_v, (Dv.col(c) - (gp - gm) / (2 * h)).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst_x, 1e-5 * Dx.cwiseAbs().maxCoeff());
+    EXPECT_LT(worst_v, 1e-5 * std::max(1.0, Dv.cwiseAbs().maxCoeff()));
+}
+
+struct Motion {
+    std::vector<TongueFrame> frames;
+    TongueSurface surface;
+};
+
+Motion simulate(const MotorCommands& c, double t_end) {
+    TongueSimulation sim(model(), SimulationSettings{});
+    return {sim.run(c, 0, t_end), findTongueSurface(model().mesh)};
+}
+
+// Criterion 3: with no command, rest is an equilibrium (drift < 0.1 mm over 1 s).
+TEST(TongueSimulation, RestIsAnEquilibrium) {
+    const Motion r = simulate(MotorCommands{}, 1.0);
+    double drift = 0;
+    for (const auto& f : r.frames)
+        for (int k = 0; k < model().mesh.nodeCount(); ++k) drift = std::max(drift, (f.x[k] - r.frames[0].x[k]).norm());
+    EXPECT_LT(drift, 1e-4);
+}
+
+struct Expect { const char* muscle; int landmark; int axis; double sign; };  // landmark 0 TT 1 TB 2 TD 3 TR
+
+// Criterion 2: each muscle alone, −15 mm reached at 50 ms and held 0.5 s, moves its landmarks
+// by more than 1 mm the way anatomy says; it settles within 0.3 s; area within 2 %;
+// penetration ≤ 0.5 mm; no element inverts (the run would throw).
+TEST(TongueMuscles, EachMuscleMovesTheTongueAsAnatomySays) {
+    const std::vector<std::vector<Expect>> expectations = {
+        {{"GGP", 3, 0, +1}, {"GGP", 2, 1, +1}},   // root forward, dorsum up
+        {{"GGA", 1, 1, -1}},                      // blade down
+        {{"STY", 2, 0, -1}, {"STY", 2, 1, +1}},   // dorsum back and up
+        {{"HG", 2, 0, -1}, {"HG", 2, 1, -1}},     // dorsum back and down
+        {{"SL", 0, 1, +1}},                       // tip up
+        {{"IL", 0, 1, -1}},                       // tip down
+        {{"VERT", 1, 1, -1}}};                    // blade down (flattened)
+    const double area0 = model().mesh.area(model().mesh.nodes_m);
+    for (const auto& group : expectations) {
+        MotorCommands c;
+        c.muscles = {group[0].muscle};
+        c.time_s = {0, 0.05, 0.55};
+        c.offset_m = {{0}, {-0.015}, {-0.015}};
+        const Motion r = simulate(c, 0.55);
+        const auto& first = r.frames.front();
+        const auto& last = r.frames.back();
+        for (const Expect& e : group) {
+            const int node = r.surface.landmarks[e.landmark];
+            const double moved = e.sign * (last.x[node][e.axis] - first.x[node][e.axis]);
+            EXPECT_GT(moved, 0.001) << e.muscle << " " << TongueSurface::kLandmarkNames[e.landmark] << (e.axis ? " y" : " x");
+        }
+        double unsettled = 0, worst_area = 0, worst_pen = 0;
+        for (const auto& f : r.frames) {
+            worst_area = std::max(worst_area, std::abs(model().mesh.area(f.x) / area0 - 1));
+            worst_pen = std::max(worst_pen, f.penetration_m);
+            if (f.time_s >= 0.35 - 1e-9)  // 0.3 s after the command reached its target
+                for (int l : r.surface.landmarks) unsettled = std::max(unsettled, (f.x[l] - last.x[l]).norm());
+        }
+        EXPECT_LT(unsettled, 2e-4) << group[0].muscle << ": still moving after 0.3 s";
+        EXPECT_LT(worst_area, 0.02) << group[0].muscle;
+        EXPECT_LE(worst_pen, 5e-4) << group[0].muscle;
+    }
+}
+
+}  // namespace

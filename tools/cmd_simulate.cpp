@@ -1,0 +1,119 @@
+// glossa simulate COMMANDS.csv [-o MOTION.csv] [--frame S] [--contours CONTOURS.csv]
+// Moves the FEM tongue under λ commands and writes EMA-like landmark tracks and contours.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "Commands.h"
+#include "glossa/AtomicFile.h"
+#include "glossa/CsvTable.h"
+#include "glossa/InputError.h"
+#include "glossa/MotorCommands.h"
+#include "glossa/biomech/TongueSimulation.h"
+#include "glossa/biomech/TongueSurface.h"
+
+namespace glossa::tools {
+
+namespace {
+
+struct SimulateOptions {
+    std::string commands, motion, contours, model = biomech::defaultTongueModelPath();
+    double frame_s = 0.005;
+};
+
+// COMMANDS.csv: header time_s,<muscle>,…; λ offsets in mm (negative = activation).
+MotorCommands readCommands(const std::string& path, const biomech::TongueForces& forces) {
+    const CsvTable t = readCsvTable(path);
+    if (t.columns.empty() || t.columns[0] != "time_s") throw InputError(path, t.header_line, "the first column must be time_s");
+    MotorCommands c;
+    for (size_t j = 1; j < t.columns.size(); ++j) {
+        if (forces.muscleIndex(t.columns[j]) < 0) {
+            std::string known;
+            for (const auto& n : forces.muscleNames()) known += (known.empty() ? "" : " ") + n;
+            throw InputError(path, t.header_line, "unknown muscle '" + t.columns[j] + "' (known: " + known + ")");
+        }
+        c.muscles.push_back(t.columns[j]);
+    }
+    if (t.rows.empty()) throw InputError(path, t.header_line, "no command rows");
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        const double time = t.rows[r][0];
+        if (time < 0) throw InputError(path, t.row_lines[r], "time must be >= 0 s");
+        if (!c.time_s.empty() && time <= c.time_s.back()) throw InputError(path, t.row_lines[r], "time must increase");
+        c.time_s.push_back(time);
+        std::vector<double> row;
+        for (size_t j = 1; j < t.columns.size(); ++j) {
+            const double mm = t.rows[r][j];
+            if (std::abs(mm) > 100) throw InputError(path, t.row_lines[r], "λ offset beyond ±100 mm");
+            row.push_back(mm * 1e-3);
+        }
+        c.offset_m.push_back(row);
+    }
+    return c;
+}
+
+std::string motionCsv(const std::vector<biomech::TongueFrame>& frames, const biomech::TongueSurface& surf,
+                      const biomech::Mesh& mesh) {
+    std::string out = "time_s,TT_x_mm,TT_y_mm,TB_x_mm,TB_y_mm,TD_x_mm,TD_y_mm,TR_x_mm,TR_y_mm,area_cm2,penetration_mm,contact_force_n\n";
+    char buf[64];
+    for (const auto& f : frames) {
+        std::snprintf(buf, sizeof buf, "%.4f", f.time_s);
+        out += buf;
+        for (int l : surf.landmarks) {
+            std::snprintf(buf, sizeof buf, ",%.4f,%.4f", f.x[l].x() * 1e3, f.x[l].y() * 1e3);
+            out += buf;
+        }
+        std::snprintf(buf, sizeof buf, ",%.5f,%.4f,%.4f\n", mesh.area(f.x) * 1e4, f.penetration_m * 1e3, f.contact_force_n);
+        out += buf;
+    }
+    return out;
+}
+
+std::string contoursCsv(const std::vector<biomech::TongueFrame>& frames, const biomech::TongueSurface& surf) {
+    std::string out = "time_s,point,x_mm,y_mm\n";
+    char buf[80];
+    for (const auto& f : frames)
+        for (size_t k = 0; k < surf.contour.size(); ++k) {
+            const auto& p = f.x[surf.contour[k]];
+            std::snprintf(buf, sizeof buf, "%.4f,%zu,%.4f,%.4f\n", f.time_s, k, p.x() * 1e3, p.y() * 1e3);
+            out += buf;
+        }
+    return out;
+}
+
+}  // namespace
+
+Runner addSimulateCommand(CLI::App& app) {
+    auto opt = std::make_shared<SimulateOptions>();
+    CLI::App* sub = app.add_subcommand("simulate", "Move the FEM tongue under λ motor commands");
+    sub->add_option("COMMANDS", opt->commands, "CSV: time_s,<muscle>,… with λ offsets from rest in mm (negative = activation), linear between rows")->required();
+    sub->add_option("-o,--output", opt->motion, "landmark tracks (default: standard output)");
+    sub->add_option("--frame", opt->frame_s, "output frame step, s")->capture_default_str()->check(CLI::Range(0.0001, 1.0));
+    sub->add_option("--contours", opt->contours, "tongue surface contours, root → tip: time_s,point,x_mm,y_mm");
+    sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
+    sub->footer("MOTION: time_s,TT_x_mm,TT_y_mm,TB_x_mm,TB_y_mm,TD_x_mm,TD_y_mm,TR_x_mm,TR_y_mm,area_cm2,penetration_mm,contact_force_n\n"
+                "Frame: x towards the lips, y up (glossa head frame, docs/tongue-model.md). Muscles not named stay at rest.\n"
+                "The simulation runs from 0 s to the last command time. Exit 3 if it fails (time and element named).");
+    return [opt]() {
+        const biomech::TongueModel model = biomech::readTongueModel(opt->model);
+        biomech::SimulationSettings settings;
+        settings.frame_s = opt->frame_s;
+        biomech::TongueSimulation sim(model, settings);
+        const MotorCommands commands = readCommands(opt->commands, sim.forces());
+        const double t_end = commands.time_s.back();
+        if (!(t_end > 0)) throw InputError(opt->commands, 0, "the last command time must be > 0 s");
+        const bool tty = ::isatty(2);
+        const auto frames = sim.run(commands, 0.0, t_end, [&](double f) {
+            if (tty) std::fprintf(stderr, "\rsimulate: %3.0f %%", 100 * f);
+        });
+        if (tty) std::fprintf(stderr, "\n");
+        const biomech::TongueSurface surf = biomech::findTongueSurface(model.mesh);
+        const std::string motion = motionCsv(frames, surf, model.mesh);
+        if (!opt->contours.empty()) writeTextFileAtomically(opt->contours, contoursCsv(frames, surf));
+        if (opt->motion.empty()) std::fwrite(motion.data(), 1, motion.size(), stdout);
+        else writeTextFileAtomically(opt->motion, motion);
+        return static_cast<int>(kOk);
+    };
+}
+
+}  // namespace glossa::tools
