@@ -9,7 +9,7 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
 
-for sub in "" transfer tube formants model; do
+for sub in "" transfer tube formants model simulate; do
   if "$G" $sub --help >"$T/help" 2>&1 && grep -q -i "usage" "$T/help"; then ok; else bad "glossa $sub --help"; fi
 done
 
@@ -98,6 +98,28 @@ head -c 20000 "$T/uni.wav" >"$T/cut_data.wav"
 printf '{"format": "glossa-tongue-2d",\n "nodes": [x]}\n' >"$T/bad_model.json"
 "$G" model --model "$T/bad_model.json" --svg "$T/bad.svg" 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && grep -qE "^$T/bad_model.json:2: " "$T/err" && [ ! -e "$T/bad.svg" ] && ok || bad "bad model: exit $rc '$(cat "$T/err")'"
+
+# simulate: the MOTION contract, contours, and bad command files.
+printf 'time_s,GGP\n0,0\n0.05,-10\n0.1,-10\n' >"$T/cmd.csv"
+"$G" simulate "$T/cmd.csv" -o "$T/motion.csv" --contours "$T/contours.csv" 2>/dev/null
+[ "$(head -1 "$T/motion.csv")" = "time_s,TT_x_mm,TT_y_mm,TB_x_mm,TB_y_mm,TD_x_mm,TD_y_mm,TR_x_mm,TR_y_mm,area_cm2,penetration_mm,contact_force_n" ] && [ "$(wc -l <"$T/motion.csv")" -eq 22 ] && ok || bad "simulate MOTION format"
+[ "$(head -1 "$T/contours.csv")" = "time_s,point,x_mm,y_mm" ] && ok || bad "simulate CONTOURS header"
+check_bad_cmd() {  # name line content
+  local name=$1 line=$2; shift 2
+  printf "%b" "$*" >"$T/$name.csv"; rm -f "$T/m.csv" "$T/c.csv"
+  "$G" simulate "$T/$name.csv" -o "$T/m.csv" --contours "$T/c.csv" 2>"$T/err"; local rc=$?
+  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$T/$name.csv:$line: " "$T/err" && [ ! -e "$T/m.csv" ] && [ ! -e "$T/c.csv" ]; then ok
+  else bad "simulate $name: exit $rc '$(cat "$T/err")'"; fi
+}
+check_bad_cmd unknown_muscle 1 "time_s,GGP,XYZ\n0,0,0\n0.1,-5,0\n"
+check_bad_cmd time_back 4 "time_s,GGP\n0,0\n0.1,-5\n0.05,-5\n"
+check_bad_cmd non_numeric 3 "time_s,GGP\n0,0\n0.1,abc\n"
+check_bad_cmd no_time 1 "GGP,time_s\n0,0\n"
+check_bad_cmd empty 0 ""
+# A command no tongue can follow (HG and SL at −100 mm in 10 ms): exit 3, the time named, no output.
+printf 'time_s,HG,SL\n0,0,0\n0.01,-100,-100\n0.2,-100,-100\n' >"$T/extreme.csv"; rm -f "$T/m.csv"
+"$G" simulate "$T/extreme.csv" -o "$T/m.csv" 2>"$T/err"; rc=$?
+[ $rc -eq 3 ] && grep -qE "failed at t = [0-9.]+ s" "$T/err" && [ ! -e "$T/m.csv" ] && ok || bad "failing simulation: exit $rc '$(cat "$T/err")'"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -24,7 +24,7 @@ struct SimulationSettings {
     ForceSettings forces;
     double frame_s = 0.005;
     double tolerance_m = 2e-6;      // local displacement error per step
-    double initial_step_s = 5e-4, min_step_s = 1e-7, max_step_s = 0.005;
+    double initial_step_s = 5e-4, min_step_s = 1e-5, max_step_s = 0.005;  // s
     int max_newton_iterations = 12;
     double newton_tolerance_m = 1e-9;
     void validate() const;          // throws std::invalid_argument
