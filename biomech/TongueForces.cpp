@@ -38,7 +38,7 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
     }
     for (size_t m = 0; m < model.muscles.size(); ++m)
         for (const auto& f : model.muscles[m].fibers) {
-            FiberData fd{static_cast<int>(m), {}, model.fiberLength(f, x0), {}, {}, {}};
+            FiberData fd{static_cast<int>(m), {}, model.fiberLength(f, x0), {}, {}, {}, {}};
             for (const auto& p : f.points) {
                 Point pt;
                 if (p.kind == FiberPoint::Kind::node) { pt.nodes = {p.node}; pt.w = {1.0}; }
@@ -57,6 +57,13 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
                 fd.point_local.push_back(local);
                 fd.points.push_back(pt);
             }
+            for (size_t i = 0; i + 1 < fd.points.size(); ++i) {
+                std::vector<int> seg;
+                for (size_t q = i; q <= i + 1; ++q)
+                    for (int l : fd.point_local[q])
+                        if (std::find(seg.begin(), seg.end(), l) == seg.end()) { seg.push_back(l); seg.push_back(l + 1); }
+                fd.segment_dofs.push_back(seg);
+            }
             fibers_.push_back(std::move(fd));
         }
     surface_nodes_ = boundaryNodes(model.mesh);
@@ -70,8 +77,9 @@ int TongueForces::muscleIndex(const std::string& name) const {
 
 void TongueForces::patternEntries(std::vector<Eigen::Triplet<double>>& entries) const {
     for (const auto& fd : fibers_)
-        for (int a : fd.dofs)
-            for (int b : fd.dofs) entries.emplace_back(a, b, 0.0);
+        for (const auto& seg : fd.segment_dofs)
+            for (int a : seg)
+                for (int b : seg) entries.emplace_back(fd.dofs[a], fd.dofs[b], 0.0);
     for (int n = 0; n < model_.mesh.nodeCount(); ++n)
         for (int i = 0; i < 2; ++i)
             for (int j = 0; j < 2; ++j) entries.emplace_back(2 * n + i, 2 * n + j, 0.0);
@@ -87,9 +95,13 @@ int TongueForces::slotOf(const SparseMatrix& m, int row, int col) {
 
 void TongueForces::bindPattern(const SparseMatrix& pattern) {
     for (auto& fd : fibers_) {
-        fd.slot.clear();
-        for (int a : fd.dofs)
-            for (int b : fd.dofs) fd.slot.push_back(slotOf(pattern, a, b));
+        fd.segment_slot.clear();
+        for (const auto& seg : fd.segment_dofs) {
+            std::vector<int> slots;
+            for (int a : seg)
+                for (int b : seg) slots.push_back(slotOf(pattern, fd.dofs[a], fd.dofs[b]));
+            fd.segment_slot.push_back(slots);
+        }
     }
     node_slot_.clear();
     for (int n = 0; n < model_.mesh.nodeCount(); ++n)
@@ -104,29 +116,33 @@ Eigen::Vector2d TongueForces::position(const Point& p, const Vector& x) const {
 }
 
 void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
-                            SparseMatrix* dfdx, SparseMatrix* dfdv, double& tension) const {
+                            SparseMatrix* dfdx, std::vector<RankOne>* low_rank, double& tension) const {
     const int n = static_cast<int>(fd.dofs.size()), np = static_cast<int>(fd.points.size());
-    // Length l, its gradient g = ∂l/∂x (local dofs) and Hessian H.
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(n), vl(n);
+    // Length l, its gradient g = ∂l/∂x (local dofs), H·v, and per segment its Hessian block.
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(n), vl(n), Hv = Eigen::VectorXd::Zero(n);
     for (int a = 0; a < n; ++a) vl[a] = v[fd.dofs[a]];
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-    double l = 0;
     std::vector<Eigen::Vector2d> p(np);
     for (int i = 0; i < np; ++i) p[i] = position(fd.points[i], x);
+    struct Segment { Eigen::Matrix2d h; std::vector<std::pair<int, double>> terms; };
+    std::vector<Segment> segs(np - 1);
+    double l = 0;
     for (int i = 0; i + 1 < np; ++i) {
         const Eigen::Vector2d s = p[i + 1] - p[i];
         const double len = s.norm();
         if (len < 1e-12) continue;
         l += len;
         const Eigen::Vector2d t = s / len;
-        const Eigen::Matrix2d h = (Eigen::Matrix2d::Identity() - t * t.transpose()) / len;
+        Segment& sg = segs[i];
+        sg.h = (Eigen::Matrix2d::Identity() - t * t.transpose()) / len;
         // s = Σ_k w_k⁺ x_k − Σ_k w_k⁻ x_k: signed weights of the segment's nodes.
-        std::vector<std::pair<int, double>> terms;
-        for (size_t k = 0; k < fd.points[i + 1].nodes.size(); ++k) terms.emplace_back(fd.point_local[i + 1][k], fd.points[i + 1].w[k]);
-        for (size_t k = 0; k < fd.points[i].nodes.size(); ++k) terms.emplace_back(fd.point_local[i][k], -fd.points[i].w[k]);
-        for (const auto& [a, wa] : terms) {
+        for (size_t k = 0; k < fd.points[i + 1].nodes.size(); ++k) sg.terms.emplace_back(fd.point_local[i + 1][k], fd.points[i + 1].w[k]);
+        for (size_t k = 0; k < fd.points[i].nodes.size(); ++k) sg.terms.emplace_back(fd.point_local[i][k], -fd.points[i].w[k]);
+        Eigen::Vector2d ds = Eigen::Vector2d::Zero();  // ds/dt
+        for (const auto& [a, wa] : sg.terms) ds += wa * vl.segment<2>(a);
+        const Eigen::Vector2d hds = sg.h * ds;
+        for (const auto& [a, wa] : sg.terms) {
             g.segment<2>(a) += wa * t;
-            for (const auto& [b, wb] : terms) H.block<2, 2>(a, b) += wa * wb * h;
+            Hv.segment<2>(a) += wa * hds;
         }
     }
     const MuscleLaw& ml = s_.muscle;
@@ -150,21 +166,31 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     }
     const double F = F0 * fv;
     tension = F;
-    const Eigen::VectorXd Hv = H * vl;
     for (int a = 0; a < n; ++a) f[fd.dofs[a]] -= F * g[a];
-    const Eigen::VectorXd dFdx = dF0 * fv * (g + ml.mu_s * Hv) + F0 * dfv * Hv;
-    const Eigen::VectorXd dFdv = (dF0 * fv * ml.mu_s + F0 * dfv) * g;
-    if (dfdx) {
-        double* val = dfdx->valuePtr();
-        for (int b = 0; b < n; ++b)      // column b
-            for (int a = 0; a < n; ++a)  // row a:  ∂f_a/∂x_b = −g_a ∂F/∂x_b − F H_ab
-                val[fd.slot[a * n + b]] -= g[a] * dFdx[b] + F * H(a, b);
+    if (!dfdx) return;
+    // ∂f/∂x = −g·(∂F/∂x)ᵀ − F·H, ∂f/∂v = −g·(∂F/∂v)ᵀ: the −F·H blocks go to the sparse matrix,
+    // the rank-one parts to low_rank.
+    double* val = dfdx->valuePtr();
+    for (size_t i = 0; i < segs.size(); ++i) {
+        const Segment& sg = segs[i];
+        if (sg.terms.empty()) continue;
+        const auto& sd = fd.segment_dofs[i];
+        const auto& sl = fd.segment_slot[i];
+        const int m = static_cast<int>(sd.size());
+        auto localOf = [&](int dof) { return static_cast<int>(std::find(sd.begin(), sd.end(), dof) - sd.begin()); };
+        for (const auto& [a, wa] : sg.terms)
+            for (const auto& [b, wb] : sg.terms) {
+                const int ra = localOf(a), cb = localOf(b);
+                for (int r = 0; r < 2; ++r)
+                    for (int c = 0; c < 2; ++c) val[sl[(ra + r) * m + cb + c]] -= F * wa * wb * sg.h(r, c);
+            }
     }
-    if (dfdv) {
-        double* val = dfdv->valuePtr();
-        for (int b = 0; b < n; ++b)
-            for (int a = 0; a < n; ++a) val[fd.slot[a * n + b]] -= g[a] * dFdv[b];
-    }
+    RankOne r1;
+    r1.dofs = fd.dofs;
+    r1.g = g;
+    r1.dFdx = dF0 * fv * (g + ml.mu_s * Hv) + F0 * dfv * Hv;
+    r1.dFdv = (dF0 * fv * ml.mu_s + F0 * dfv) * g;
+    low_rank->push_back(std::move(r1));
 }
 
 // Signed distance to a wall polyline whose inner side (the tract, where the tongue is) is on the
@@ -217,11 +243,15 @@ void TongueForces::addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Re
 }
 
 void TongueForces::add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
-                       SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<double>* stiffening, Report* report) const {
+                       SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<RankOne>* low_rank,
+                       std::vector<double>* stiffening, Report* report) const {
+    if ((dfdx != nullptr) != (low_rank != nullptr) || (dfdx != nullptr) != (dfdv != nullptr))
+        throw std::logic_error("TongueForces::add: dfdx, dfdv and low_rank go together");
+    if (low_rank) low_rank->clear();
     std::vector<double> tension(names_.size(), 0.0);
     for (const auto& fd : fibers_) {
         double t = 0;
-        addFiber(fd, lambda_offset_m[fd.muscle], x, v, f, dfdx, dfdv, t);
+        addFiber(fd, lambda_offset_m[fd.muscle], x, v, f, dfdx, low_rank, t);
         tension[fd.muscle] += t;
     }
     for (size_t h = 0; h < model_.hyoid_nodes.size(); ++h) {

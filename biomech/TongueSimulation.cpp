@@ -1,5 +1,6 @@
 #include "glossa/biomech/TongueSimulation.h"
 
+#include <Eigen/LU>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,7 @@ int slotOf(const SparseMatrix& m, int row, int col) {
 
 void SimulationSettings::validate() const {
     if (!(frame_s > 0 && frame_s <= 1)) throw std::invalid_argument("frame step must be within 0..1 s");
+    if (jacobian_refresh < 1) throw std::invalid_argument("jacobian_refresh must be >= 1");
     if (!(tolerance_m > 0 && min_step_s > 0 && min_step_s <= initial_step_s && initial_step_s <= max_step_s))
         throw std::invalid_argument("inconsistent step settings");
 }
@@ -70,7 +72,8 @@ std::vector<double> TongueSimulation::offsets(const MotorCommands& c, double t) 
 
 // r = f_ext(x, v) − f_int(x) − C·v (without the inertia), Kx = ∂r/∂x, Kv = ∂r/∂v.
 void TongueSimulation::evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda, Vector& r,
-                                SparseMatrix* Kx, SparseMatrix* Kv, TongueForces::Report* report, bool& ok, int& bad) {
+                                SparseMatrix* Kx, SparseMatrix* Kv, std::vector<TongueForces::RankOne>* low_rank,
+                                bool& ok, int& bad) {
     Vector fint;
     body_.setStiffening(stiffening_);
     ok = body_.internalForces(x, fint, Kx ? &kint_ : nullptr, &bad);
@@ -91,7 +94,34 @@ void TongueSimulation::evaluate(const Vector& x, const Vector& v, const std::vec
         for (int k = 0; k < Kv->nonZeros(); ++k) kv[k] = -mat.rayleigh_stiffness_s * k0[k];
         for (int d = 0; d < body_.dofs(); ++d) kv[diag_slot_[d]] -= mat.rayleigh_mass_per_s * mass_[d];
     }
-    forces_.add(x, v, lambda, r, Kx, Kv, nullptr, report);
+    forces_.add(x, v, lambda, r, Kx, Kv, low_rank, nullptr, nullptr);
+}
+
+// The Newton matrix S + Σ g_f·q_fᵀ with S sparse (factorised in lu_) and q_f = ∂F/∂x + cv·∂F/∂v:
+// Woodbury's identity gives dx = y − Z·(I + QᵀZ)⁻¹·Qᵀy with y = S⁻¹res, Z = S⁻¹U.
+void TongueSimulation::prepareNewton(const std::vector<TongueForces::RankOne>& low_rank, double cv, NewtonMatrix& nm) {
+    const int k = static_cast<int>(low_rank.size()), n = body_.dofs();
+    nm.has_low_rank = k > 0;
+    if (!nm.has_low_rank) return;
+    Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, k);
+    nm.Q = Eigen::MatrixXd::Zero(n, k);
+    for (int j = 0; j < k; ++j) {
+        const auto& r1 = low_rank[j];
+        for (size_t a = 0; a < r1.dofs.size(); ++a) {
+            const int d = r1.dofs[a];
+            if (fixed_[d]) continue;  // the fixed rows and columns stay the identity's
+            U(d, j) = r1.g[a];
+            nm.Q(d, j) = r1.dFdx[a] + cv * r1.dFdv[a];
+        }
+    }
+    nm.Z = lu_.solve(U);
+    nm.small.compute(Eigen::MatrixXd::Identity(k, k) + nm.Q.transpose() * nm.Z);
+}
+
+Vector TongueSimulation::solveNewton(const NewtonMatrix& nm, const Vector& res) {
+    const Vector y = lu_.solve(res);
+    if (!nm.has_low_rank) return y;
+    return y - nm.Z * nm.small.solve(nm.Q.transpose() * y);
 }
 
 bool TongueSimulation::step(double t, double h, const std::vector<double>& lambda, Vector& x, Vector& v, Vector& a,
@@ -100,33 +130,43 @@ bool TongueSimulation::step(double t, double h, const std::vector<double>& lambd
     {   // Tissue stiffening follows the muscle forces with the step's start state (explicit in
         // this one coupling), so that within the step Newton solves one fixed residual.
         Vector scratch = Vector::Zero(body_.dofs());
-        forces_.add(x0, v0, lambda, scratch, nullptr, nullptr, &stiffening_, nullptr);
+        forces_.add(x0, v0, lambda, scratch, nullptr, nullptr, nullptr, &stiffening_, nullptr);
     }
     Vector xn = x0 + h * v0 + h * h * (0.5 - kBeta) * a0 + h * h * kBeta * a0;  // predictor: a_{n+1} = a_n
     for (int d = 0; d < body_.dofs(); ++d)
         if (fixed_[d]) xn[d] = x0[d];
     Vector r;
+    std::vector<TongueForces::RankOne> low_rank;
     for (int it = 0; it < s_.max_newton_iterations; ++it) {
         ++stats_.newton_iterations;
         const Vector an = (xn - x0 - h * v0) / (kBeta * h * h) - (0.5 / kBeta - 1) * a0;
         const Vector vn = v0 + h * ((1 - kGamma) * a0 + kGamma * an);
         bool ok;
-        evaluate(xn, vn, lambda, r, &kx_, &kv_, nullptr, ok, bad);
+        // A new factorisation when the step size changed, and every few iterations of a step.
+        const bool refresh = (it == 0 && h != newton_h_) || (it > 0 && it % s_.jacobian_refresh == 0);
+        evaluate(xn, vn, lambda, r, refresh ? &kx_ : nullptr, refresh ? &kv_ : nullptr, refresh ? &low_rank : nullptr, ok, bad);
         if (!ok) return false;
         Vector res = r - mass_.cwiseProduct(an);  // = 0 at the solution
-        // J = M/(βh²) − ∂r/∂x − ∂r/∂v·γ/(βh), fixed dofs as identity rows and columns.
-        double* J = jac_.valuePtr();
-        const double* kx = kx_.valuePtr();
-        const double* kv = kv_.valuePtr();
-        const double cv = kGamma / (kBeta * h);
-        for (int k = 0; k < jac_.nonZeros(); ++k) J[k] = -kx[k] - cv * kv[k];
-        for (int d = 0; d < body_.dofs(); ++d) J[diag_slot_[d]] += mass_[d] / (kBeta * h * h);
-        for (int k : dirichlet_off_) J[k] = 0;
         for (int d = 0; d < body_.dofs(); ++d)
-            if (fixed_[d]) { J[diag_slot_[d]] = 1; res[d] = 0; }
-        lu_.factorize(jac_);
-        if (lu_.info() != Eigen::Success) return false;
-        const Vector dx = lu_.solve(res);
+            if (fixed_[d]) res[d] = 0;
+        const double cv = kGamma / (kBeta * h);
+        if (refresh) {
+            // J = M/(βh²) − ∂r/∂x − ∂r/∂v·γ/(βh), fixed dofs as identity rows and columns.
+            double* J = jac_.valuePtr();
+            const double* kx = kx_.valuePtr();
+            const double* kv = kv_.valuePtr();
+            for (int k = 0; k < jac_.nonZeros(); ++k) J[k] = -kx[k] - cv * kv[k];
+            for (int d = 0; d < body_.dofs(); ++d) J[diag_slot_[d]] += mass_[d] / (kBeta * h * h);
+            for (int k : dirichlet_off_) J[k] = 0;
+            for (int d = 0; d < body_.dofs(); ++d)
+                if (fixed_[d]) J[diag_slot_[d]] = 1;
+            lu_.factorize(jac_);
+            newton_h_ = -1;
+            if (lu_.info() != Eigen::Success) return false;
+            prepareNewton(low_rank, cv, newton_);
+            newton_h_ = h;
+        }
+        const Vector dx = solveNewton(newton_, res);
         xn += dx;
         if (!xn.allFinite()) return false;
         if (dx.cwiseAbs().maxCoeff() < s_.newton_tolerance_m) {
@@ -147,7 +187,7 @@ TongueFrame TongueSimulation::frame(double t, const Vector& x, const std::vector
     Vector r(body_.dofs()), v = Vector::Zero(body_.dofs());
     r.setZero();
     TongueForces::Report rep;
-    forces_.add(x, v, lambda, r, nullptr, nullptr, nullptr, &rep);
+    forces_.add(x, v, lambda, r, nullptr, nullptr, nullptr, nullptr, &rep);
     f.penetration_m = rep.penetration_m;
     f.contact_force_n = rep.contact_force_n;
     f.muscle_force_n = rep.muscle_force_n;
@@ -157,6 +197,7 @@ TongueFrame TongueSimulation::frame(double t, const Vector& x, const std::vector
 std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, double t0, double t1,
                                                const std::function<void(double)>& progress) {
     stats_ = {};
+    newton_h_ = -1;
     Vector x = body_.referencePositions(), v = Vector::Zero(body_.dofs()), a = Vector::Zero(body_.dofs());
     std::vector<double> breaks;  // command breakpoints and frame times: steps land on them
     const long nframes = std::lround((t1 - t0) / s_.frame_s);
@@ -175,6 +216,7 @@ std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, do
             int bad = -1;
             if (!step(t, hs, lambda, xs, vs, as, bad)) {
                 ++stats_.rejected;
+                newton_h_ = -1;  // a stale matrix may be why it failed
                 h = 0.5 * hs;
                 if (h < s_.min_step_s)
                     throw SimulationError("the tongue simulation failed at t = " + std::to_string(t) + " s" +
@@ -193,7 +235,9 @@ std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, do
             x = xs; v = vs; a = as;
             t += hs;
             ++stats_.steps;
-            h = std::min(s_.max_step_s, std::max(hs, h) * factor);
+            // Change the step only for a clear gain or need, so the factorised Newton matrix of
+            // this step size can serve the next steps too.
+            if (factor < 0.8 || factor > 1.5) h = std::min(s_.max_step_s, std::max(hs, h) * factor);
         }
         if (next_frame <= static_cast<size_t>(nframes) && std::abs(breaks[b] - (t0 + next_frame * s_.frame_s)) < 1e-12) {
             frames.push_back(frame(t, x, offsets(commands, t)));

@@ -40,18 +40,26 @@ TEST(TongueForces, JacobianMatchesFiniteDifferences) {
     Vector f = Vector::Zero(n);
     SparseMatrix Kx = P, Kv = P;
     TongueForces::Report rep;
-    forces.add(x, v, lambda, f, &Kx, &Kv, nullptr, &rep);
+    std::vector<TongueForces::RankOne> low_rank;
+    forces.add(x, v, lambda, f, &Kx, &Kv, &low_rank, nullptr, &rep);
     ASSERT_GT(rep.contact_force_n, 0) << "the test state should touch the wall";
-    const Eigen::MatrixXd Dx(Kx), Dv(Kv);
+    ASSERT_FALSE(low_rank.empty()) << "the test state should have active fibres";
+    Eigen::MatrixXd Dx(Kx), Dv(Kv);  // sparse part + Σ −g·(∂F/∂x)ᵀ, −g·(∂F/∂v)ᵀ
+    for (const auto& r1 : low_rank)
+        for (size_t a = 0; a < r1.dofs.size(); ++a)
+            for (size_t b = 0; b < r1.dofs.size(); ++b) {
+                Dx(r1.dofs[a], r1.dofs[b]) -= r1.g[a] * r1.dFdx[b];
+                Dv(r1.dofs[a], r1.dofs[b]) -= r1.g[a] * r1.dFdv[b];
+            }
     const double h = 1e-8;
     double worst_x = 0, worst_v = 0;
     for (int c = 0; c < n; ++c) {
         Vector xp = x, xm = x, vp = v, vm = v, fp = Vector::Zero(n), fm = Vector::Zero(n), gp = Vector::Zero(n), gm = Vector::Zero(n);
         xp[c] += h; xm[c] -= h; vp[c] += h; vm[c] -= h;
-        forces.add(xp, v, lambda, fp, nullptr, nullptr, nullptr, nullptr);
-        forces.add(xm, v, lambda, fm, nullptr, nullptr, nullptr, nullptr);
-        forces.add(x, vp, lambda, gp, nullptr, nullptr, nullptr, nullptr);
-        forces.add(x, vm, lambda, gm, nullptr, nullptr, nullptr, nullptr);
+        forces.add(xp, v, lambda, fp, nullptr, nullptr, nullptr, nullptr, nullptr);
+        forces.add(xm, v, lambda, fm, nullptr, nullptr, nullptr, nullptr, nullptr);
+        forces.add(x, vp, lambda, gp, nullptr, nullptr, nullptr, nullptr, nullptr);
+        forces.add(x, vm, lambda, gm, nullptr, nullptr, nullptr, nullptr, nullptr);
         worst_x = std::max(worst_x, (Dx.col(c) - (fp - fm) / (2 * h)).cwiseAbs().maxCoeff());
         worst_v = std::max(worst_v, (Dv.col(c) - (gp - gm) / (2 * h)).cwiseAbs().maxCoeff());
     }

@@ -48,20 +48,28 @@ public:
     int muscleIndex(const std::string& name) const;  // -1 if unknown
     double restLength_m(int muscle) const { return longest_[muscle]; }
 
+    // The part of ∂f/∂x, ∂f/∂v that couples a whole fibre: −g·dFdxᵀ and −g·dFdvᵀ with g = ∂l/∂x
+    // (rank one per active fibre), kept apart so the solver's pattern stays sparse (Woodbury).
+    struct RankOne {
+        std::vector<int> dofs;
+        Eigen::VectorXd g, dFdx, dFdv;
+    };
     struct Report {
         double penetration_m = 0, contact_force_n = 0;
         std::vector<double> muscle_force_n;  // summed fibre tension per muscle
     };
-    // Every (row, column) that add() may write: merge these into the solver's pattern, then
-    // bind that pattern (add() writes straight into its value array).
+    // Every (row, column) that add() may write (segment-local fibre terms, node blocks): merge
+    // these into the solver's pattern, then bind it (add() writes straight into its values).
     void patternEntries(std::vector<Eigen::Triplet<double>>& entries) const;
     void bindPattern(const SparseMatrix& pattern);
 
     // Adds the forces at (x, v) for the muscle λ offsets (m, one per muscle) to f and their
-    // derivatives to dfdx, dfdv (matrices with the bound pattern; either may be null); sets the
+    // derivatives: the sparse part to dfdx, dfdv (matrices with the bound pattern) and the
+    // fibres' rank-one parts to low_rank (all three null, or all three given); sets the
     // per-element stiffening factors; fills the report.
     void add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
-             SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<double>* stiffening, Report* report) const;
+             SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<RankOne>* low_rank, std::vector<double>* stiffening,
+             Report* report) const;
 
 private:
     struct Point {  // p = Σ w_k·x[node_k] + fixed
@@ -75,11 +83,12 @@ private:
         double rest_m;
         std::vector<int> dofs;                          // the fibre's distinct dofs
         std::vector<std::vector<int>> point_local;      // per point: local index of each node's x dof
-        std::vector<int> slot;                          // dofs² positions in the bound pattern
+        std::vector<std::vector<int>> segment_dofs;     // per segment: local dofs of its two points
+        std::vector<std::vector<int>> segment_slot;     // per segment: their pairs in the bound pattern
     };
     Eigen::Vector2d position(const Point& p, const Vector& x) const;
     void addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
-                  SparseMatrix* dfdx, SparseMatrix* dfdv, double& tension) const;
+                  SparseMatrix* dfdx, std::vector<RankOne>* low_rank, double& tension) const;
     void addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Report* report) const;
     static int slotOf(const SparseMatrix& m, int row, int col);
 

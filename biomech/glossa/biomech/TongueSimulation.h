@@ -1,14 +1,17 @@
 // TongueSimulation: the tongue's motion under motor commands,
 //   M·a + C·v + f_int(x) = f_muscles(x, v) + f_hyoid(x) + f_contact(x) (+ gravity),
 // with Rayleigh damping C = α·M + β·K₀ (K₀: tangent at rest; Buchaillard 2009), integrated by
-// the implicit trapezoidal Newmark scheme (β = ¼, γ = ½) with Newton's method on the full
-// analytic Jacobian (one sparse pattern, analysed once) and adaptive steps controlled by the
+// the implicit trapezoidal Newmark scheme (β = ¼, γ = ½) with a modified Newton method on the full
+// analytic Jacobian — a sparse part (pattern analysed once, sparse LU) plus one rank-one term per
+// active muscle fibre, solved by the Woodbury identity; factorised at the step's first iteration
+// and every few iterations after — and adaptive steps controlled by the
 // Zienkiewicz–Xie (1991) local error estimate e = (β − ⅙)·h²·(a_{n+1} − a_n).
 // The stiffening of active muscle regions is set from the muscle forces at the start of each
 // step (the only explicit coupling). Steps land on every output frame and command breakpoint. A step whose Newton
 // iteration fails or inverts an element is retried at half the step; below the minimum step
 // the run stops with a SimulationError naming the time and the element.
 #pragma once
+#include <Eigen/LU>
 #include <Eigen/SparseLU>
 #include <functional>
 #include <vector>
@@ -23,10 +26,11 @@ namespace glossa::biomech {
 struct SimulationSettings {
     ForceSettings forces;
     double frame_s = 0.005;
-    double tolerance_m = 2e-6;      // local displacement error per step
+    double tolerance_m = 1e-5;      // local displacement error per step (positions move < 0.01 mm vs 2 µm)
     double initial_step_s = 5e-4, min_step_s = 1e-5, max_step_s = 0.005;  // s
     int max_newton_iterations = 12;
-    double newton_tolerance_m = 1e-9;
+    double newton_tolerance_m = 1e-7;  // Newton correction, m
+    int jacobian_refresh = 3;          // modified Newton: a new factorisation every this many iterations
     void validate() const;          // throws std::invalid_argument
 };
 
@@ -55,7 +59,15 @@ private:
     std::vector<double> offsets(const MotorCommands& c, double t) const;
     bool step(double t, double h, const std::vector<double>& lambda, Vector& x, Vector& v, Vector& a, int& bad) ;
     void evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda, Vector& r, SparseMatrix* Kx,
-                  SparseMatrix* Kv, TongueForces::Report* report, bool& ok, int& bad);
+                  SparseMatrix* Kv, std::vector<TongueForces::RankOne>* low_rank, bool& ok, int& bad);
+    // The Newton matrix S + U·Qᵀ: S factorised in lu_, U and Q from the active fibres.
+    struct NewtonMatrix {
+        Eigen::MatrixXd Z, Q;                     // Z = S⁻¹U
+        Eigen::PartialPivLU<Eigen::MatrixXd> small;  // I + QᵀZ
+        bool has_low_rank = false;
+    };
+    void prepareNewton(const std::vector<TongueForces::RankOne>& low_rank, double cv, NewtonMatrix& nm);
+    Vector solveNewton(const NewtonMatrix& nm, const Vector& res);
     TongueFrame frame(double t, const Vector& x, const std::vector<double>& lambda);
 
     const TongueModel& model_;
@@ -69,6 +81,8 @@ private:
     std::vector<int> dirichlet_off_;     // entries zeroed for fixed dofs (off-diagonal)
     Eigen::SparseLU<SparseMatrix> lu_;   // pattern analysed once
     SparseMatrix kint_, kx_, kv_, jac_;  // work matrices (fixed patterns)
+    NewtonMatrix newton_;                // kept across steps of the same size (as IDA does)
+    double newton_h_ = -1;               // the step size newton_ was made for; < 0: none
     std::vector<bool> fixed_;
     std::vector<double> stiffening_;
     std::vector<int> muscle_of_command_;
