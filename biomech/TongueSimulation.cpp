@@ -143,7 +143,8 @@ bool TongueSimulation::step(double t, double h, const std::vector<double>& lambd
         const Vector vn = v0 + h * ((1 - kGamma) * a0 + kGamma * an);
         bool ok;
         // A new factorisation when the step size changed, and every few iterations of a step.
-        const bool refresh = (it == 0 && h != newton_h_) || (it > 0 && it % s_.jacobian_refresh == 0);
+        const bool stale = newton_h_ <= 0 || h > newton_h_ * s_.jacobian_reuse_ratio || h * s_.jacobian_reuse_ratio < newton_h_;
+        const bool refresh = (it == 0 && stale) || (it > 0 && it % s_.jacobian_refresh == 0);
         evaluate(xn, vn, lambda, r, refresh ? &kx_ : nullptr, refresh ? &kv_ : nullptr, refresh ? &low_rank : nullptr, ok, bad);
         if (!ok) return false;
         Vector res = r - mass_.cwiseProduct(an);  // = 0 at the solution

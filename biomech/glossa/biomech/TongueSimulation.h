@@ -30,7 +30,8 @@ struct SimulationSettings {
     double initial_step_s = 5e-4, min_step_s = 1e-5, max_step_s = 0.005;  // s
     int max_newton_iterations = 12;
     double newton_tolerance_m = 1e-7;  // Newton correction, m
-    int jacobian_refresh = 3;          // modified Newton: a new factorisation every this many iterations
+    int jacobian_refresh = 6;          // modified Newton: a new factorisation every this many iterations
+    double jacobian_reuse_ratio = 2.0; // reuse the matrix for step sizes within this factor of its own
     void validate() const;          // throws std::invalid_argument
 };
 
