@@ -256,11 +256,11 @@ void TongueForces::add(const Vector& x, const Vector& v, const std::vector<doubl
     }
     for (size_t h = 0; h < model_.hyoid_nodes.size(); ++h) {
         const int n = model_.hyoid_nodes[h];
-        f.segment<2>(2 * n) -= s_.hyoid_stiffness_n_m * (x.segment<2>(2 * n) - hyoid_rest_[h]);
+        f.segment<2>(2 * n) -= model_.hyoid_stiffness_n_m * (x.segment<2>(2 * n) - hyoid_rest_[h]);
         if (dfdx) {
             double* val = dfdx->valuePtr();
-            val[node_slot_[4 * n]] -= s_.hyoid_stiffness_n_m;
-            val[node_slot_[4 * n + 3]] -= s_.hyoid_stiffness_n_m;
+            val[node_slot_[4 * n]] -= model_.hyoid_stiffness_n_m;
+            val[node_slot_[4 * n + 3]] -= model_.hyoid_stiffness_n_m;
         }
     }
     if (report) *report = Report{};

@@ -94,6 +94,25 @@ TongueModel fromJson(const json& j) {
         }
         m.muscles.push_back(std::move(mu));
     }
+    if (j.contains("thickness_m")) m.mesh.thickness_m = j.at("thickness_m").get<double>();
+    if (j.contains("hyoid_stiffness_n_m")) m.hyoid_stiffness_n_m = j.at("hyoid_stiffness_n_m").get<double>();
+    if (j.contains("material")) {
+        const json& mj = j.at("material");
+        Material& mat = m.material;
+        const std::string law = mj.value("law", "yeoh");
+        if (law != "yeoh" && law != "linear") throw std::invalid_argument("material law must be yeoh or linear");
+        mat.law = law == "yeoh" ? Material::Law::yeoh : Material::Law::linear;
+        mat.c10_pa = mj.value("c10_pa", mat.c10_pa);
+        mat.c20_pa = mj.value("c20_pa", mat.c20_pa);
+        mat.youngs_pa = mj.value("youngs_pa", mat.youngs_pa);
+        mat.poisson = mj.value("poisson", mat.poisson);
+        mat.density_kg_m3 = mj.value("density_kg_m3", mat.density_kg_m3);
+        mat.rayleigh_mass_per_s = mj.value("rayleigh_mass_per_s", mat.rayleigh_mass_per_s);
+        mat.rayleigh_stiffness_s = mj.value("rayleigh_stiffness_s", mat.rayleigh_stiffness_s);
+        mat.validate();
+    }
+    if (j.contains("landmarks"))
+        for (const auto& [name, p] : j.at("landmarks").items()) m.landmarks[name] = point(p);
     for (const auto& wj : j.at("walls")) {
         Wall w;
         w.name = wj.at("name").get<std::string>();

@@ -18,11 +18,35 @@ Payan 2009; Gérard et al. 2006; ArtiSynth port), the mid-sagittal plane y = 0 o
   4. nodes attached to the mandible are fixed (jaw fixed); nodes attached to the hyoid hang on
      springs; the palate–velum–pharynx surface cut at y = 0 becomes the upper/posterior wall,
      one polyline from its front end to the pharynx (a short spur where the surface's front edge
-     folds back is dropped).
+     folds back is dropped);
+  5. what the GIPSA data lacks, from Maeda's mean outline (../shared/reference/area-function/
+     maeda_neutral_outline_cm.json) placed by the registration given in ../shared/reference/
+     README.md, (x, z)_GIPSA[mm] = s·R(θ)·(10·(x, y)_Maeda[cm]) + t, s = 1.228, θ = 6.7°,
+     t = (94.8, 83.1) mm: the upper incisor tip (the wall runs from it up the lingual face of the
+     incisor into the palate) and the glottis (midpoint of Maeda's larynx points);
+  6. the lower incisor and the floor of the mouth, which no data here has, from published
+     occlusion (overjet and overbite 2.5 mm; Proffit, Contemporary Orthodontics) and a lingual
+     crown face 10 mm long tilted 22° from vertical: assumptions, marked as such in the file.
 """
 import csv, json, math, os, sys
 
 X_REF = 0.13  # m: glossa x = X_REF − x_GIPSA
+MAEDA_TO_GIPSA = (1.228, math.radians(6.7), (94.8, 83.1))  # s, θ, t [mm] (../shared/reference/README.md)
+
+def maeda_to_2d(p):
+    s, th, (tx, tz) = MAEDA_TO_GIPSA
+    x, y = 10 * p[0], 10 * p[1]
+    X = s * (math.cos(th) * x - math.sin(th) * y) + tx
+    Z = s * (math.sin(th) * x + math.cos(th) * y) + tz
+    return (round(X_REF - X / 1000, 9), round(Z / 1000, 9))
+
+def lower_incisor_and_floor(upper_tip):
+    """Lingual face of the lower incisor and the floor of the mouth behind it (assumed, see 6.)."""
+    tip = (upper_tip[0] - 0.0025, upper_tip[1] - 0.0025)
+    tilt = math.radians(22)
+    base = (tip[0] - 0.010 * math.sin(tilt), tip[1] - 0.010 * math.cos(tilt))
+    floor = (base[0] - 0.021, base[1] - 0.003)
+    return [[round(c, 9) for c in q] for q in (floor, base, tip)]
 
 def to2d(p):
     return (round(X_REF - p[0], 9), round(p[2], 9))
@@ -170,6 +194,11 @@ def main():
         embedded = {p["element"] for f in fibres for p in f if "element" in p}
         elems = sorted(set(elems) | embedded)
         muscles.append({"name": base, "max_force_n": m["max_force_N"], "elements": elems, "fibers": fibres})
+    maeda = json.load(open(os.path.join(ref, "area-function", "maeda_neutral_outline_cm.json")))
+    incisor = maeda_to_2d(maeda["upper_incisor_cm"])
+    front, rear = maeda_to_2d(maeda["larynx_front_cm"]), maeda_to_2d(maeda["larynx_rear_cm"])
+    glottis = [round(0.5 * (front[0] + rear[0]), 9), round(0.5 * (front[1] + rear[1]), 9)]
+    palate = slice_palate(verts, faces)
     model = {
         "format": "glossa-tongue-2d", "version": 1,
         "source": "GIPSA-lab 3D tongue (Buchaillard, Perrier & Payan 2009), mid-sagittal plane; tools/make_tongue_model.py",
@@ -179,12 +208,22 @@ def main():
         "fixed_nodes": sorted(index[n] for n in jaw if n in index),
         "hyoid_nodes": sorted(index[n] for n in hyoid if n in index),
         "muscles": muscles,
-        "walls": [{"name": "palate_velum_pharynx", "points": slice_palate(verts, faces)}],
+        "walls": [
+            {"name": "incisor_palate_velum_pharynx", "source": "upper incisor tip: Maeda registered; the rest: GIPSA palate.obj at y = 0",
+             "points": [list(incisor)] + palate},
+            {"name": "lower_incisor_floor", "source": "assumed from published occlusion (see tools/make_tongue_model.py)",
+             "points": lower_incisor_and_floor(incisor)},
+        ],
+        "landmarks": {"upper_incisor_tip": list(incisor), "glottis": glottis},
+        "thickness_m": 0.035,
+        "material": {"law": "yeoh", "c10_pa": 1037, "c20_pa": 486, "poisson": 0.49, "density_kg_m3": 1040,
+                     "rayleigh_mass_per_s": 40, "rayleigh_stiffness_s": 0.005},
+        "hyoid_stiffness_n_m": 400,
     }
     tmp = out + ".tmp"
     with open(tmp, "w") as fh: json.dump(model, fh, indent=1)
     os.replace(tmp, out)
     print(f"{out}: {len(pts)} nodes, {len(quads)} elements, {len(muscles)} muscles, "
-          f"{len(model['fixed_nodes'])} fixed, {len(model['hyoid_nodes'])} hyoid, wall {len(model['walls'][0]['points'])} points")
+          f"{len(model['fixed_nodes'])} fixed, {len(model['hyoid_nodes'])} hyoid, walls {[len(w['points']) for w in model['walls']]} points")
 
 main()

@@ -20,8 +20,22 @@ TEST(TongueModel, ShippedModelHasTheGipsaMidSagittalGeometry) {
     EXPECT_NO_THROW(FemBody(m.mesh, m.material));  // every element valid and counter-clockwise
     EXPECT_EQ(m.fixed_nodes.size(), 7u);
     EXPECT_EQ(m.hyoid_nodes.size(), 4u);
-    ASSERT_EQ(m.walls.size(), 1u);
+    ASSERT_EQ(m.walls.size(), 2u);  // incisor–palate–velum–pharynx; lower incisor and floor
     EXPECT_GT(m.walls[0].points_m.size(), 20u);
+}
+
+// The anatomy added from Maeda's outline: the upper incisor tip in front of the tongue tip and
+// below the palate's front, the glottis below the tongue; nothing touches a wall at rest.
+TEST(TongueModel, AddedAnatomyIsInPlace) {
+    const TongueModel m = readTongueModel(defaultTongueModelPath());
+    ASSERT_TRUE(m.landmarks.count("upper_incisor_tip") && m.landmarks.count("glottis"));
+    double front = -1e9, bottom = 1e9;
+    for (const auto& p : m.mesh.nodes_m) { front = std::max(front, p.x()); bottom = std::min(bottom, p.y()); }
+    const Eigen::Vector2d incisor = m.landmarks.at("upper_incisor_tip"), glottis = m.landmarks.at("glottis");
+    EXPECT_GT(incisor.x(), front + 0.005);
+    EXPECT_LT(incisor.y(), m.walls[0].points_m[1].y());
+    EXPECT_LT(glottis.y(), bottom - 0.01);
+    EXPECT_EQ(m.walls[0].points_m.front(), incisor);
 }
 
 // The 2D muscle set of issue 4, each with fibres and a stiffening region; every styloglossus

@@ -35,7 +35,6 @@ struct MuscleLaw {
 
 struct ForceSettings {
     MuscleLaw muscle;
-    double hyoid_stiffness_n_m = 400;    // per hyoid node (an assumption; Gérard 2006 used springs)
     double contact_stiffness_n_m = 2e4;  // per node
     bool gravity = false;
 };

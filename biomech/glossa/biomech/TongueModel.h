@@ -2,6 +2,7 @@
 // element regions), boundary conditions and walls — read from the model file that
 // tools/make_tongue_model.py builds from the GIPSA-lab data (docs/tongue-model.md).
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,9 @@ struct TongueModel {
     std::vector<int> fixed_nodes;  // attached to the mandible (jaw fixed)
     std::vector<int> hyoid_nodes;  // attached to the hyoid bone (on springs)
     std::vector<Muscle> muscles;
-    std::vector<Wall> walls;
+    std::vector<Wall> walls;               // contact surfaces; the tract lies on their left
+    double hyoid_stiffness_n_m = 400;      // per hyoid node
+    std::map<std::string, Eigen::Vector2d> landmarks;  // fixed anatomical points (incisor tip, glottis)
 
     Eigen::Vector2d position(const FiberPoint& p, const std::vector<Eigen::Vector2d>& x) const;
     double fiberLength(const Fiber& f, const std::vector<Eigen::Vector2d>& x) const;
