@@ -113,6 +113,19 @@ TongueModel fromJson(const json& j) {
     }
     if (j.contains("landmarks"))
         for (const auto& [name, p] : j.at("landmarks").items()) m.landmarks[name] = point(p);
+    if (j.contains("outlines"))
+        for (const auto& oj : j.at("outlines")) {
+            Wall o;
+            o.name = oj.at("name").get<std::string>();
+            for (const auto& p : oj.at("points")) o.points_m.push_back(point(p));
+            m.outlines.push_back(std::move(o));
+        }
+    if (j.contains("lips")) {
+        const json& lj = j.at("lips");
+        m.lips.length_m = lj.value("length_m", m.lips.length_m);
+        m.lips.opening_height_m = lj.value("opening_height_m", m.lips.opening_height_m);
+        m.lips.opening_width_m = lj.value("opening_width_m", m.lips.opening_width_m);
+    }
     for (const auto& wj : j.at("walls")) {
         Wall w;
         w.name = wj.at("name").get<std::string>();

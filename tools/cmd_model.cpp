@@ -29,6 +29,7 @@ std::string svgDrawing(const biomech::TongueModel& m) {
     };
     for (const auto& p : x) extend(p);
     for (const auto& w : m.walls) for (const auto& p : w.points_m) extend(p);
+    for (const auto& w : m.outlines) for (const auto& p : w.points_m) extend(p);
     for (const auto& mu : m.muscles) for (const auto& f : mu.fibers) for (const auto& p : f.points) extend(m.position(p, x));
     const double pad = 0.005, s = 1000;  // mm
     std::ostringstream o;
@@ -48,6 +49,13 @@ std::string svgDrawing(const biomech::TongueModel& m) {
         for (size_t i = 0; i < w.points_m.size(); ++i) o << (i ? " L" : "M") << X(w.points_m[i].x()) << "," << Y(w.points_m[i].y());
         o << "\"><title>" << w.name << "</title></path>\n";
     }
+    for (const auto& ol : m.outlines) {
+        o << "<path fill=\"none\" stroke=\"#1f3a93\" stroke-width=\"0.4\" stroke-dasharray=\"1,0.6\" d=\"";
+        for (size_t i = 0; i < ol.points_m.size(); ++i) o << (i ? " L" : "M") << X(ol.points_m[i].x()) << "," << Y(ol.points_m[i].y());
+        o << "\"><title>" << ol.name << "</title></path>\n";
+    }
+    for (const auto& [name, p] : m.landmarks)
+        o << "<circle cx=\"" << X(p.x()) << "\" cy=\"" << Y(p.y()) << "\" r=\"0.8\" fill=\"#1f3a93\"><title>" << name << "</title></circle>\n";
     for (const auto& mu : m.muscles) {
         const auto it = kMuscleColour.find(mu.name);
         for (const auto& f : mu.fibers) {
@@ -93,6 +101,10 @@ Runner addModelCommand(CLI::App& app) {
             std::printf("%s,%zu,%zu,%.1f,%.1f\n", mu.name.c_str(), mu.fibers.size(), mu.elements.size(), mu.max_force_n, longest * 1e3);
         }
         for (const auto& w : m.walls) std::printf("wall %s: %zu points\n", w.name.c_str(), w.points_m.size());
+        for (const auto& w : m.outlines) std::printf("outline %s: %zu points\n", w.name.c_str(), w.points_m.size());
+        for (const auto& [name, p] : m.landmarks) std::printf("landmark %s: %.1f, %.1f mm\n", name.c_str(), p.x() * 1e3, p.y() * 1e3);
+        std::printf("lips: tube %.0f mm, opening %.0f x %.0f mm\n", m.lips.length_m * 1e3, m.lips.opening_height_m * 1e3,
+                    m.lips.opening_width_m * 1e3);
         if (!opt->svg.empty()) writeTextFileAtomically(opt->svg, svgDrawing(m));
         return static_cast<int>(kOk);
     };

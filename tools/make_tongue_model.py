@@ -26,7 +26,11 @@ Payan 2009; Gérard et al. 2006; ArtiSynth port), the mid-sagittal plane y = 0 o
      incisor into the palate) and the glottis (midpoint of Maeda's larynx points);
   6. the lower incisor and the floor of the mouth, which no data here has, from published
      occlusion (overjet and overbite 2.5 mm; Proffit, Contemporary Orthodontics) and a lingual
-     crown face 10 mm long tilted 22° from vertical: assumptions, marked as such in the file.
+     crown face 10 mm long tilted 22° from vertical: assumptions, marked as such in the file;
+  7. outlines for the vocal tract (not contact surfaces): the anterior laryngopharynx below the
+     tongue (Maeda's inner contour below the GIPSA tongue's lowest node, then his larynx front
+     point) and the larynx (front and rear points); the lip region as Maeda models it, a tube
+     ahead of the incisors (length 10 mm, rest opening 10 mm × 45 mm: assumed neutral values).
 """
 import csv, json, math, os, sys
 
@@ -215,6 +219,14 @@ def main():
              "points": lower_incisor_and_floor(incisor)},
         ],
         "landmarks": {"upper_incisor_tip": list(incisor), "glottis": glottis},
+        "outlines": [
+            {"name": "anterior_laryngopharynx", "source": "Maeda inner contour below the GIPSA tongue, then Maeda larynx front",
+             "points": [list(maeda_to_2d(p)) for p in reversed(maeda["tongue_cm"]) if maeda_to_2d(p)[1] < min(q[1] for q in pts)]
+                       + [list(front)]},
+            {"name": "larynx", "source": "Maeda larynx front and rear points", "points": [list(front), list(rear)]},
+        ],
+        "lips": {"source": "assumed neutral values for the lip tube of Maeda's model (Maeda 1990)", "length_m": 0.010,
+                 "opening_height_m": 0.010, "opening_width_m": 0.045},
         "thickness_m": 0.035,
         "material": {"law": "yeoh", "c10_pa": 1037, "c20_pa": 486, "poisson": 0.49, "density_kg_m3": 1040,
                      "rayleigh_mass_per_s": 40, "rayleigh_stiffness_s": 0.005},

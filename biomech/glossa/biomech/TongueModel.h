@@ -49,6 +49,10 @@ struct TongueModel {
     std::vector<Wall> walls;               // contact surfaces; the tract lies on their left
     double hyoid_stiffness_n_m = 400;      // per hyoid node
     std::map<std::string, Eigen::Vector2d> landmarks;  // fixed anatomical points (incisor tip, glottis)
+    std::vector<Wall> outlines;            // vocal-tract outlines that are not contact surfaces
+    struct Lips {
+        double length_m = 0.010, opening_height_m = 0.010, opening_width_m = 0.045;
+    } lips;                                // the lip tube ahead of the incisors (rest values)
 
     Eigen::Vector2d position(const FiberPoint& p, const std::vector<Eigen::Vector2d>& x) const;
     double fiberLength(const Fiber& f, const std::vector<Eigen::Vector2d>& x) const;
