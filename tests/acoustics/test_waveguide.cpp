@@ -32,30 +32,27 @@ std::vector<Shape> shapes() {
             {"uniform 16.9", t169}};
 }
 
-// Criterion: a lossless waveguide's impulse response peaks within 1 % of the lossless poles.
-TEST(Waveguide, LosslessImpulseResponsePeaksMatchTransferFunction) {
-    const TractAcoustics ac = TractAcoustics::lossless();
+// The spectral peaks of the waveguide's impulse response (duration_s long) lie within `tolerance`
+// of the transfer function's first `formants` poles, searched within ±`window` of each.
+void expectImpulsePeaksAtPoles(const TractAcoustics& ac, double duration_s, int formants, double window, double tolerance) {
     for (const auto& s : shapes()) {
-        const Waveform ir = renderSound({{0.0}, {s.af}}, SourceControls::constant(100), 0, 1.0, impulseSettings(ac));
+        const Waveform ir = renderSound({{0.0}, {s.af}}, SourceControls::constant(100), 0, duration_s, impulseSettings(ac));
         const auto fm = areaFunctionFormants(s.af, ac);
-        for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < formants; ++k) {
             const double f = fm[k].frequency_hz;
-            EXPECT_NEAR(spectralPeak(ir, 0.95 * f, 1.05 * f), f, 0.01 * f) << s.name << " F" << k + 1;
+            EXPECT_NEAR(spectralPeak(ir, (1 - window) * f, (1 + window) * f), f, tolerance * f) << s.name << " F" << k + 1;
         }
     }
 }
 
+// Criterion: a lossless waveguide's impulse response peaks within 1 % of the lossless poles.
+TEST(Waveguide, LosslessImpulseResponsePeaksMatchTransferFunction) {
+    expectImpulsePeaksAtPoles(TractAcoustics::lossless(), 1.0, 4, 0.05, 0.01);
+}
+
 // With every loss on, the two models still agree (walls, radiation, glottal resistance).
 TEST(Waveguide, LossyImpulseResponsePeaksMatchTransferFunction) {
-    const TractAcoustics ac;
-    for (const auto& s : shapes()) {
-        const Waveform ir = renderSound({{0.0}, {s.af}}, SourceControls::constant(100), 0, 0.5, impulseSettings(ac));
-        const auto fm = areaFunctionFormants(s.af, ac);
-        for (int k = 0; k < 3; ++k) {
-            const double f = fm[k].frequency_hz;
-            EXPECT_NEAR(spectralPeak(ir, 0.9 * f, 1.1 * f), f, 0.015 * f) << s.name << " F" << k + 1;
-        }
-    }
+    expectImpulsePeaksAtPoles(TractAcoustics{}, 0.5, 3, 0.1, 0.015);
 }
 
 double rms(const std::vector<double>& x, size_t a, size_t b) {
