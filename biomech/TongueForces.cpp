@@ -150,9 +150,26 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     const double lambda = fd.rest_m + lambda_offset * fd.rest_m / longest_[fd.muscle];
     const double A = l - lambda + ml.mu_s * ldot;
     if (A <= 0) { tension = 0; return; }
-    const double rho = rho_[fd.muscle], ex = std::exp(ml.c_per_m * A);
-    const double F0 = rho * (ex - 1), dF0 = rho * ml.c_per_m * ex;
-    // Hill-type force–velocity factor while shortening (u = −dl/dt > 0), 1 when lengthening.
+    // F₀(A) = ρ(exp(cA) − 1) with a C¹ onset: over 0 < A < δ a parabola αA² that meets the
+    // exponential ρ(exp(c(A − s)) − 1) with equal value and slope at δ (u = −ln(1 − cδ/2),
+    // s = δ − u/c, α = ρc·e^u/(2δ)). The kink of the plain law at A = 0 lets fibres at the
+    // threshold switch on and off between Newton iterations; the shift s is ≈ δ/2 = 0.25 mm.
+    const double rho = rho_[fd.muscle], c = ml.c_per_m, delta = ml.onset_m;
+    const double uo = -std::log(1 - c * delta / 2), shift = delta - uo / c;
+    double F0, dF0;
+    if (A < delta) {
+        const double alpha = rho * c * std::exp(uo) / (2 * delta);
+        F0 = alpha * A * A;
+        dF0 = 2 * alpha * A;
+    } else {
+        const double ex = std::exp(c * (A - shift));
+        F0 = rho * (ex - 1);
+        dF0 = rho * c * ex;
+    }
+    // Force–velocity factor: Hill's hyperbola while shortening (u = −dl/dt > 0); while
+    // lengthening the eccentric enhancement 1 + e·w/(w + e·k/(1 + k)), w = −u/v_max, rising to
+    // 1 + e (Katz 1939: ≈ 1.8) with the same slope at u = 0, so the force is C¹ in the velocity
+    // (a kink there stalls Newton when a muscle comes to rest).
     double fv = 1, dfv = 0;  // dfv = d fv / d(dl/dt)
     const double u = -ldot, vmax = ml.shortening_speed_max_per_s * fd.rest_m, k = ml.hill_k;
     if (u > 0) {
@@ -163,6 +180,10 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
         } else {
             fv = 0;
         }
+    } else {
+        const double e = ml.eccentric_enhancement, b = e * k / (1 + k), w = -u / vmax;  // w ≥ 0
+        fv = 1 + e * w / (w + b);
+        dfv = e * b / ((w + b) * (w + b)) / vmax;  // d/d(ldot) = (1/v_max)·d/dw
     }
     const double F = F0 * fv;
     tension = F;
@@ -182,7 +203,7 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
             for (const auto& [b, wb] : sg.terms) {
                 const int ra = localOf(a), cb = localOf(b);
                 for (int r = 0; r < 2; ++r)
-                    for (int c = 0; c < 2; ++c) val[sl[(ra + r) * m + cb + c]] -= F * wa * wb * sg.h(r, c);
+                    for (int q = 0; q < 2; ++q) val[sl[(ra + r) * m + cb + q]] -= F * wa * wb * sg.h(r, q);
             }
     }
     RankOne r1;

@@ -137,14 +137,20 @@ bool TongueSimulation::step(double t, double h, const std::vector<double>& lambd
         if (fixed_[d]) xn[d] = x0[d];
     Vector r;
     std::vector<TongueForces::RankOne> low_rank;
+    bool force_refresh = false;
+    double last_dx = 0;
     for (int it = 0; it < s_.max_newton_iterations; ++it) {
         ++stats_.newton_iterations;
         const Vector an = (xn - x0 - h * v0) / (kBeta * h * h) - (0.5 / kBeta - 1) * a0;
         const Vector vn = v0 + h * ((1 - kGamma) * a0 + kGamma * an);
         bool ok;
-        // A new factorisation when the step size changed, and every few iterations of a step.
+        // A new factorisation when the step size moved by more than the reuse ratio, when the
+        // previous step converged slowly, when the corrections stop shrinking fast (the kept
+        // matrix has gone stale: IDA's convergence-rate test), and every few iterations.
         const bool stale = newton_h_ <= 0 || h > newton_h_ * s_.jacobian_reuse_ratio || h * s_.jacobian_reuse_ratio < newton_h_;
-        const bool refresh = (it == 0 && stale) || (it > 0 && it % s_.jacobian_refresh == 0);
+        const bool refresh = (it == 0 && (stale || slow_step_)) || force_refresh ||
+                             (it > 0 && it % s_.jacobian_refresh == 0);
+        force_refresh = false;
         evaluate(xn, vn, lambda, r, refresh ? &kx_ : nullptr, refresh ? &kv_ : nullptr, refresh ? &low_rank : nullptr, ok, bad);
         if (!ok) return false;
         Vector res = r - mass_.cwiseProduct(an);  // = 0 at the solution
@@ -170,7 +176,11 @@ bool TongueSimulation::step(double t, double h, const std::vector<double>& lambd
         const Vector dx = solveNewton(newton_, res);
         xn += dx;
         if (!xn.allFinite()) return false;
-        if (dx.cwiseAbs().maxCoeff() < s_.newton_tolerance_m) {
+        const double dx_norm = dx.cwiseAbs().maxCoeff();
+        if (it > 0 && !refresh && dx_norm > 0.3 * last_dx) force_refresh = true;
+        last_dx = dx_norm;
+        if (dx_norm < s_.newton_tolerance_m) {
+            slow_step_ = it >= 4;
             x = xn;
             a = (xn - x0 - h * v0) / (kBeta * h * h) - (0.5 / kBeta - 1) * a0;
             v = v0 + h * ((1 - kGamma) * a0 + kGamma * a);
@@ -199,6 +209,7 @@ std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, do
                                                const std::function<void(double)>& progress) {
     stats_ = {};
     newton_h_ = -1;
+    slow_step_ = false;
     Vector x = body_.referencePositions(), v = Vector::Zero(body_.dofs()), a = Vector::Zero(body_.dofs());
     std::vector<double> breaks;  // command breakpoints and frame times: steps land on them
     const long nframes = std::lround((t1 - t0) / s_.frame_s);

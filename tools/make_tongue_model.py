@@ -14,7 +14,8 @@ Payan 2009; Gérard et al. 2006; ArtiSynth port), the mid-sagittal plane y = 0 o
      one of the muscle's projected fibre points lies in it; fibre points that are mid-sagittal nodes stay
      nodes, other points are projected onto the plane and embedded in the quad that contains
      them (natural coordinates), and points outside the tongue (styloid process, hyoid and
-     mandible attachments) become fixed anchors;
+     mandible attachments) become fixed anchors; inner points closer than 2 mm to the previous
+     kept one are dropped (projected lateral fibres zigzag in sub-millimetre steps);
   4. nodes attached to the mandible are fixed (jaw fixed); nodes attached to the hyoid hang on
      springs; the palate–velum–pharynx surface cut at y = 0 becomes the upper/posterior wall,
      one polyline from its front end to the pharynx (a short spur where the surface's front edge
@@ -133,6 +134,28 @@ def fibre_point(n, nodes, index, pts, quads, bones, styloid):
     e, (xi, eta), _ = hit  # a lateral tongue point projected just outside: nearest element, clamped
     return {"element": e, "xi": max(-1.0, min(1.0, round(xi, 9))), "eta": max(-1.0, min(1.0, round(eta, 9)))}
 
+MIN_SEGMENT_M = 0.002
+
+def point_position(p, pts, quads):
+    if "node" in p: return pts[p["node"]]
+    if "fixed" in p: return p["fixed"]
+    q = quads[p["element"]]
+    N = [0.25 * (1 + p["xi"] * a) * (1 + p["eta"] * b) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    return (sum(N[k] * pts[q[k]][0] for k in range(4)), sum(N[k] * pts[q[k]][1] for k in range(4)))
+
+def simplify(fibre, pts, quads):
+    """Drops inner points closer than 2 mm to the last kept one. Lateral 3D fibres projected onto
+    the plane zigzag in sub-millimetre steps (the mylohyoid runs across the mid-line); a segment
+    that short flips direction as soon as its ends pass each other, making the force non-smooth."""
+    kept = [fibre[0]]
+    for p in fibre[1:-1]:
+        if math.dist(point_position(p, pts, quads), point_position(kept[-1], pts, quads)) >= MIN_SEGMENT_M:
+            kept.append(p)
+    if len(kept) > 1 and math.dist(point_position(fibre[-1], pts, quads), point_position(kept[-1], pts, quads)) < MIN_SEGMENT_M:
+        kept.pop()  # keep the true end rather than a point just before it
+    kept.append(fibre[-1])
+    return kept
+
 def slice_palate(verts, faces):
     segs = []
     for f in faces:
@@ -193,7 +216,7 @@ def main():
         elems = [e for e, hs in enumerate(owners) if hexset.intersection(hs)]
         fibres = []
         for f in m["fibers"]:
-            fp = [fibre_point(n, nodes, index, pts, quads, bones, mus["styloid_nodes"]) for n in f]
+            fp = simplify([fibre_point(n, nodes, index, pts, quads, bones, mus["styloid_nodes"]) for n in f], pts, quads)
             if fp not in fibres: fibres.append(fp)  # in-plane fibres appear on both sides
         embedded = {p["element"] for f in fibres for p in f if "element" in p}
         elems = sorted(set(elems) | embedded)

@@ -1,6 +1,7 @@
 // TongueForces: every force on the tongue besides its elasticity, with analytic derivatives —
 //  - muscles: Feldman's λ-model along the macrofibres (Payan & Perrier 1997; tongue2d.md):
-//      A = l − λ + μ·dl/dt,  F = ρ·(exp(c·A) − 1) for A > 0, else 0,
+//      A = l − λ + μ·dl/dt,  F = ρ·(exp(c·A) − 1) for A > 0, else 0 (with a C¹ onset over the
+//      first 0.5 mm of A, see MuscleLaw::onset_m),
 //    scaled by a Hill-type force–velocity factor while shortening; the tension F acts along
 //    every segment of the fibre, i.e. the generalised force is −F·∂l/∂x. Each fibre's λ is the
 //    muscle's λ scaled by its rest length over the muscle's longest (tongue2d.md), so the
@@ -22,6 +23,7 @@ namespace glossa::biomech {
 
 struct MuscleLaw {
     double c_per_m = 112;            // 0.112 mm⁻¹ (Payan & Perrier 1997)
+    double onset_m = 0.0005;         // C¹ onset of the exponential over the first 0.5 mm of A
     double mu_s = 0.01;              // damping term of the activation, s
     // ρ per muscle: F reaches the muscle's maximal force at A = saturation (25 mm: a command of
     // −15 mm then gives ≈ 28 % of it at rest length). An assumption, see docs/tongue-model.md.
@@ -30,6 +32,7 @@ struct MuscleLaw {
     // rest lengths per second (≈ 10 L₀/s; Zajac 1989) and curvature k = 0.25 (Hill 1938).
     double shortening_speed_max_per_s = 10;
     double hill_k = 0.25;
+    double eccentric_enhancement = 0.8;  // lengthening force rises to 1.8× (Katz 1939)
     double max_stiffening = 16;      // 15 kPa → 250 kPa (tongue2d.md)
 };
 

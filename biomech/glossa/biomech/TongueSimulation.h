@@ -84,6 +84,7 @@ private:
     SparseMatrix kint_, kx_, kv_, jac_;  // work matrices (fixed patterns)
     NewtonMatrix newton_;                // kept across steps of the same size (as IDA does)
     double newton_h_ = -1;               // the step size newton_ was made for; < 0: none
+    bool slow_step_ = false;             // the last step needed many iterations: refresh at once
     std::vector<bool> fixed_;
     std::vector<double> stiffening_;
     std::vector<int> muscle_of_command_;
