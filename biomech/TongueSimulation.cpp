@@ -99,14 +99,26 @@ void TongueSimulation::evaluate(const Vector& x, const Vector& v, const std::vec
 
 // The Newton matrix S + Σ g_f·q_fᵀ with S sparse (factorised in lu_) and q_f = ∂F/∂x + cv·∂F/∂v:
 // Woodbury's identity gives dx = y − Z·(I + QᵀZ)⁻¹·Qᵀy with y = S⁻¹res, Z = S⁻¹U.
-void TongueSimulation::prepareNewton(const std::vector<TongueForces::RankOne>& low_rank, double cv, NewtonMatrix& nm) {
+void TongueSimulation::prepareNewton(const std::vector<TongueForces::RankOne>& all_terms, double cv, NewtonMatrix& nm) {
+    // Only the stiff rank-one terms enter the matrix (≥ 2 % of the stiffest fibre's |g|·|q|):
+    // barely stretched fibres add a column each but almost no stiffness, and the modified
+    // Newton iteration absorbs what is left out.
+    double top = 0;
+    std::vector<double> weight;
+    for (const auto& r1 : all_terms) {
+        weight.push_back(r1.g.cwiseAbs().maxCoeff() * (r1.dFdx + cv * r1.dFdv).cwiseAbs().maxCoeff());
+        top = std::max(top, weight.back());
+    }
+    std::vector<const TongueForces::RankOne*> low_rank;
+    for (size_t j = 0; j < all_terms.size(); ++j)
+        if (weight[j] >= 0.02 * top) low_rank.push_back(&all_terms[j]);
     const int k = static_cast<int>(low_rank.size()), n = body_.dofs();
     nm.has_low_rank = k > 0;
     if (!nm.has_low_rank) return;
     Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, k);
     nm.Q = Eigen::MatrixXd::Zero(n, k);
     for (int j = 0; j < k; ++j) {
-        const auto& r1 = low_rank[j];
+        const auto& r1 = *low_rank[j];
         for (size_t a = 0; a < r1.dofs.size(); ++a) {
             const int d = r1.dofs[a];
             if (fixed_[d]) continue;  // the fixed rows and columns stay the identity's

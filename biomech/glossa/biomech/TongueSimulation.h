@@ -3,7 +3,7 @@
 // with Rayleigh damping C = α·M + β·K₀ (K₀: tangent at rest; Buchaillard 2009), integrated by
 // the implicit trapezoidal Newmark scheme (β = ¼, γ = ½) with a modified Newton method on the full
 // analytic Jacobian — a sparse part (pattern analysed once, sparse LU) plus one rank-one term per
-// active muscle fibre, solved by the Woodbury identity; factorised at the step's first iteration
+// stiff active muscle fibre, solved by the Woodbury identity; factorised at the step's first iteration
 // and every few iterations after — and adaptive steps controlled by the
 // Zienkiewicz–Xie (1991) local error estimate e = (β − ⅙)·h²·(a_{n+1} − a_n).
 // The stiffening of active muscle regions is set from the muscle forces at the start of each
