@@ -4,6 +4,8 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <stdexcept>
 
 #include "glossa/InputError.h"
@@ -188,7 +190,9 @@ bool TongueSimulation::step(double t, double h, const std::vector<double>& lambd
         const Vector dx = solveNewton(newton_, res);
         xn += dx;
         if (!xn.allFinite()) return false;
-        const double dx_norm = dx.cwiseAbs().maxCoeff();
+        int worst_dof = 0;
+        const double dx_norm = dx.cwiseAbs().maxCoeff(&worst_dof);
+        stuck_node_ = worst_dof / 2;
         if (it > 0 && !refresh && dx_norm > 0.3 * last_dx) force_refresh = true;
         last_dx = dx_norm;
         if (dx_norm < s_.newton_tolerance_m) {
@@ -201,6 +205,21 @@ bool TongueSimulation::step(double t, double h, const std::vector<double>& lambd
     }
     (void)t;
     return false;
+}
+
+std::string TongueSimulation::failureMessage(double t, int inverted, const Vector& x) const {
+    char buf[200];
+    if (inverted >= 0) {
+        Eigen::Vector2d c = Eigen::Vector2d::Zero();
+        for (int a = 0; a < 4; ++a) c += 0.25 * x.segment<2>(2 * model_.mesh.quads[inverted][a]);
+        std::snprintf(buf, sizeof buf, "the tongue simulation failed at t = %.6f s: element %d inverted (at x = %.1f mm, y = %.1f mm)",
+                      t, inverted, c.x() * 1e3, c.y() * 1e3);
+    } else {
+        std::snprintf(buf, sizeof buf, "the tongue simulation failed at t = %.6f s: Newton did not converge "
+                      "(largest correction at node %d, x = %.1f mm, y = %.1f mm)",
+                      t, stuck_node_, x[2 * stuck_node_] * 1e3, x[2 * stuck_node_ + 1] * 1e3);
+    }
+    return buf;
 }
 
 TongueFrame TongueSimulation::frame(double t, const Vector& x, const std::vector<double>& lambda) {
@@ -243,8 +262,7 @@ std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, do
                 newton_h_ = -1;  // a stale matrix may be why it failed
                 h = 0.5 * hs;
                 if (h < s_.min_step_s)
-                    throw SimulationError("the tongue simulation failed at t = " + std::to_string(t) + " s" +
-                                          (bad >= 0 ? ": element " + std::to_string(bad) + " inverted" : ": Newton did not converge"));
+                    throw SimulationError(failureMessage(t, bad, x));
                 continue;
             }
             // Zienkiewicz–Xie local error estimate; accept or retry with a smaller step.

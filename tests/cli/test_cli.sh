@@ -119,7 +119,7 @@ check_bad_cmd empty 0 ""
 # A command no tongue can follow (HG and SL at −100 mm in 10 ms): exit 3, the time named, no output.
 printf 'time_s,HG,SL\n0,0,0\n0.01,-100,-100\n0.2,-100,-100\n' >"$T/extreme.csv"; rm -f "$T/m.csv"
 "$G" simulate "$T/extreme.csv" -o "$T/m.csv" 2>"$T/err"; rc=$?
-[ $rc -eq 3 ] && grep -qE "failed at t = [0-9.]+ s" "$T/err" && [ ! -e "$T/m.csv" ] && ok || bad "failing simulation: exit $rc '$(cat "$T/err")'"
+[ $rc -eq 3 ] && grep -qE "failed at t = [0-9.]+ s: .*(element|node) [0-9]+.*x = [-0-9.]+ mm, y = [-0-9.]+ mm" "$T/err" && [ ! -e "$T/m.csv" ] && ok || bad "failing simulation: exit $rc '$(cat "$T/err")'"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -14,6 +14,7 @@
 #include <Eigen/LU>
 #include <Eigen/SparseLU>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "glossa/MotorCommands.h"
@@ -70,6 +71,7 @@ private:
     void prepareNewton(const std::vector<TongueForces::RankOne>& low_rank, double cv, NewtonMatrix& nm);
     Vector solveNewton(const NewtonMatrix& nm, const Vector& res);
     TongueFrame frame(double t, const Vector& x, const std::vector<double>& lambda);
+    std::string failureMessage(double t, int inverted_element, const Vector& x) const;
 
     const TongueModel& model_;
     SimulationSettings s_;
@@ -85,6 +87,7 @@ private:
     NewtonMatrix newton_;                // kept across steps of the same size (as IDA does)
     double newton_h_ = -1;               // the step size newton_ was made for; < 0: none
     bool slow_step_ = false;             // the last step needed many iterations: refresh at once
+    int stuck_node_ = 0;                 // node of the largest Newton correction (for messages)
     std::vector<bool> fixed_;
     std::vector<double> stiffening_;
     std::vector<int> muscle_of_command_;
