@@ -13,8 +13,8 @@ Payan 2009; Gérard et al. 2006; ArtiSynth port), the mid-sagittal plane y = 0 o
      hexahedron of that muscle touches its face, or (lateral muscles: HG, VERT, IL, STY) when
      one of the muscle's projected fibre points lies in it; fibre points that are mid-sagittal nodes stay
      nodes, other points are projected onto the plane and embedded in the quad that contains
-     them (natural coordinates), and points outside the tongue (styloid process, hyoid and
-     mandible attachments) become fixed anchors; inner points closer than 2 mm to the previous
+     them (natural coordinates), and fibre ends outside the tongue (styloid process, hyoid and
+     mandible attachments) become fixed anchors (inner points never do); inner points closer than 2 mm to the previous
      kept one are dropped (projected lateral fibres zigzag in sub-millimetre steps);
   4. nodes attached to the mandible are fixed (jaw fixed); nodes attached to the hyoid hang on
      springs; the palate–velum–pharynx surface cut at y = 0 becomes the upper/posterior wall,
@@ -119,7 +119,9 @@ def embed(pts, quads, p, tol=1e-6):
         if best is None or out < best[0]: best = (out, e, nc)
     return None if best is None else (best[1], best[2], best[0])
 
-def fibre_point(n, nodes, index, pts, quads, bones, styloid):
+def fibre_point(n, nodes, index, pts, quads, bones, styloid, is_end=True):
+    """A fibre point; bone anchors only at a fibre's ends (an inner bone-attached node is a tongue
+    point on the bone's surface: pinning it would make a pulley around a fixed point)."""
     if n in index: return {"node": index[n]}
     p3 = nodes.get(n)
     if p3 is None:  # the styloid process, outside the tongue
@@ -130,7 +132,7 @@ def fibre_point(n, nodes, index, pts, quads, bones, styloid):
     if hit is not None and len(hit) == 2:
         e, (xi, eta) = hit
         return {"element": e, "xi": round(xi, 9), "eta": round(eta, 9)}
-    if n in bones: return {"fixed": list(p)}  # a bone attachment off the mid-sagittal mesh
+    if n in bones and is_end: return {"fixed": list(p)}  # a bone attachment off the mid-sagittal mesh
     e, (xi, eta), _ = hit  # a lateral tongue point projected just outside: nearest element, clamped
     return {"element": e, "xi": max(-1.0, min(1.0, round(xi, 9))), "eta": max(-1.0, min(1.0, round(eta, 9)))}
 
@@ -216,7 +218,8 @@ def main():
         elems = [e for e, hs in enumerate(owners) if hexset.intersection(hs)]
         fibres = []
         for f in m["fibers"]:
-            fp = simplify([fibre_point(n, nodes, index, pts, quads, bones, mus["styloid_nodes"]) for n in f], pts, quads)
+            fp = simplify([fibre_point(n, nodes, index, pts, quads, bones, mus["styloid_nodes"], i in (0, len(f) - 1))
+                           for i, n in enumerate(f)], pts, quads)
             if fp not in fibres: fibres.append(fp)  # in-plane fibres appear on both sides
         embedded = {p["element"] for f in fibres for p in f if "element" in p}
         elems = sorted(set(elems) | embedded)
