@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds glossa (Release) and runs the main job on a shipped example:
-# the exact formants and the sound of a neutral vowel, and the sound of an /a/–/i/ glide.
+# Installs what is missing, builds glossa (Release) and runs the main jobs on shipped examples:
+# the exact formants and the sound of a neutral vowel, an /a/–/i/ glide and a stop release; the
+# tongue model drawn, and the tongue moved by GGP, STY and HG commands.
 # Output goes to out/ (WAV, CSV).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,4 +14,8 @@ build/tools/glossa transfer acoustics/examples/uniform_17.5cm.csv --spectrum out
 build/tools/glossa tube acoustics/examples/uniform_17.5cm.csv -o out/uniform.wav
 build/tools/glossa tube acoustics/examples/glide_a_i.csv -o out/glide_a_i.wav
 build/tools/glossa tube acoustics/examples/velar_closure_release.csv -o out/velar_release.wav
-echo "wrote out/uniform.wav, out/glide_a_i.wav, out/velar_release.wav, out/uniform_spectrum.csv"
+echo "== glossa model --svg out/tongue_model.svg"
+build/tools/glossa model --svg out/tongue_model.svg
+echo "== glossa simulate biomech/examples/ggp_sty_hg.csv"
+build/tools/glossa simulate biomech/examples/ggp_sty_hg.csv -o out/motion.csv --contours out/contours.csv
+echo "wrote out/: uniform.wav glide_a_i.wav velar_release.wav uniform_spectrum.csv tongue_model.svg motion.csv contours.csv"
