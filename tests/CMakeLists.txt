@@ -24,6 +24,10 @@ add_executable(test_biomech biomech/test_fem.cpp biomech/test_tongue_model.cpp b
 target_link_libraries(test_biomech PRIVATE glossa_biomech GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_biomech DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+add_executable(test_scores scores/test_score.cpp)
+target_link_libraries(test_scores PRIVATE glossa_scores GTest::gtest_main glossa_warnings)
+gtest_discover_tests(test_scores DISCOVERY_TIMEOUT 60)
+
 # The shipped tongue model is exactly what the conversion program makes from the reference data.
 add_test(NAME tongue_model_is_reproducible
          COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/tools/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")

@@ -1,0 +1,126 @@
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "glossa/CsvTable.h"
+#include "glossa/InputError.h"
+#include "glossa/scores/Score.h"
+
+namespace glossa::scores {
+namespace {
+
+constexpr double kTimeTolerance_s = 1e-6;  // boundaries closer than this are the same time
+
+// Checks the segments: known phonemes, non-negative, increasing, contiguous.
+void validate(const Score& s) {
+    if (s.segments.empty()) throw InputError(s.file, 0, "no segments");
+    for (size_t i = 0; i < s.segments.size(); ++i) {
+        const Segment& g = s.segments[i];
+        if (g.start_s < 0) throw InputError(s.file, g.line, "negative time");
+        if (!(g.end_s > g.start_s)) throw InputError(s.file, g.line, "a segment must end after it starts");
+        if (i > 0) {
+            const double prev = s.segments[i - 1].end_s;
+            if (g.start_s < prev - kTimeTolerance_s) throw InputError(s.file, g.line, "overlaps the previous segment");
+            if (g.start_s > prev + kTimeTolerance_s) throw InputError(s.file, g.line, "gap after the previous segment");
+        }
+    }
+}
+
+double number(const std::string& field, const std::string& file, int line, const char* what) {
+    double v;
+    if (!parseFiniteDouble(field, v)) throw InputError(file, line, std::string("'") + field + "' is not a number (" + what + ")");
+    return v;
+}
+
+Score parseText(const std::string& text, const std::string& name) {
+    Score s;
+    s.file = name;
+    std::istringstream in(text);
+    std::string raw;
+    for (int line = 1; std::getline(in, raw); ++line) {
+        std::string l(trim(raw.substr(0, raw.find('#'))));
+        if (l.empty()) continue;
+        std::istringstream fs(l);
+        std::vector<std::string> f;
+        for (std::string w; fs >> w;) f.push_back(w);
+        if (f[0] == "f0") {
+            if (f.size() != 3) throw InputError(name, line, "expected `f0 TIME_S HZ`");
+            const PitchPoint p{number(f[1], name, line, "time"), number(f[2], name, line, "F0")};
+            if (p.time_s < 0) throw InputError(name, line, "negative time");
+            if (!(p.f0_hz >= 40 && p.f0_hz <= 800)) throw InputError(name, line, "F0 must be within 40..800 Hz");
+            if (!s.pitch.empty() && p.time_s <= s.pitch.back().time_s) throw InputError(name, line, "pitch times must increase");
+            s.pitch.push_back(p);
+            continue;
+        }
+        if (f.size() != 3) throw InputError(name, line, "expected `START_S END_S PHONEME`");
+        Segment g{number(f[0], name, line, "start"), number(f[1], name, line, "end"), canonicalPhoneme(f[2]), line};
+        if (g.phoneme.empty()) throw InputError(name, line, "unknown phoneme '" + f[2] + "'");
+        s.segments.push_back(g);
+    }
+    return s;
+}
+
+// Praat's long text TextGrid: `item [n]:` blocks with class, name and `intervals [k]:` holding
+// xmin, xmax and text.
+Score parseTextGrid(const std::string& text, const std::string& name) {
+    struct Tier { std::string cls, tier_name; std::vector<Segment> intervals; };
+    std::vector<Tier> tiers;
+    std::istringstream in(text);
+    std::string raw;
+    Segment current;
+    auto value = [](const std::string& l) {
+        std::string v(trim(l.substr(l.find('=') + 1)));
+        if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+        return v;
+    };
+    for (int line = 1; std::getline(in, raw); ++line) {
+        const std::string l(trim(raw));
+        if (l.rfind("item [", 0) == 0 && l.find("]:") != std::string::npos) tiers.push_back({});
+        else if (tiers.empty()) continue;
+        else if (l.rfind("class =", 0) == 0) tiers.back().cls = value(l);
+        else if (l.rfind("name =", 0) == 0) tiers.back().tier_name = value(l);
+        else if (l.rfind("intervals [", 0) == 0) { current = Segment{}; current.line = line; }
+        else if (l.rfind("xmin =", 0) == 0 && current.line) current.start_s = number(value(l), name, line, "xmin");
+        else if (l.rfind("xmax =", 0) == 0 && current.line) current.end_s = number(value(l), name, line, "xmax");
+        else if (l.rfind("text =", 0) == 0 && current.line) {
+            const std::string t = value(l);
+            current.phoneme = t.empty() ? "_" : canonicalPhoneme(t);
+            if (current.phoneme.empty()) throw InputError(name, line, "unknown phoneme '" + t + "'");
+            tiers.back().intervals.push_back(current);
+            current = Segment{};
+        }
+    }
+    const Tier* chosen = nullptr;
+    for (const auto& t : tiers)
+        if (t.cls == "IntervalTier" && t.tier_name == "phones") chosen = &t;
+    for (const auto& t : tiers)
+        if (!chosen && t.cls == "IntervalTier") chosen = &t;
+    if (!chosen) throw InputError(name, 0, "the TextGrid has no interval tier");
+    Score s;
+    s.file = name;
+    s.segments = chosen->intervals;
+    return s;
+}
+
+}  // namespace
+
+std::string canonicalPhoneme(const std::string& w) {
+    static const std::map<std::string, std::string> table = {
+        {"i", "i"}, {"e", "e"}, {"E", "E"}, {"ɛ", "E"}, {"a", "a"}, {"O", "O"}, {"ɔ", "O"}, {"o", "o"},
+        {"u", "u"}, {"y", "y"}, {"2", "2"}, {"ø", "2"}, {"9", "9"}, {"œ", "9"}, {"@", "@"}, {"ə", "@"},
+        {"k", "k"}, {"g", "g"}, {"ɡ", "g"}, {"_", "_"}};
+    const auto it = table.find(w);
+    return it == table.end() ? std::string() : it->second;
+}
+
+Score parseScore(const std::string& text, const std::string& name) {
+    if (text.find('\0') != std::string::npos) throw InputError(name, 1, "not a text file (contains NUL bytes)");
+    const bool textgrid = text.find("ooTextFile") != std::string::npos && text.find("TextGrid") != std::string::npos;
+    Score s = textgrid ? parseTextGrid(text, name) : parseText(text, name);
+    validate(s);
+    return s;
+}
+
+Score readScore(const std::string& path) { return parseScore(readTextFile(path), path); }
+
+}  // namespace glossa::scores

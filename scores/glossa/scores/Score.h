@@ -1,0 +1,40 @@
+// Score: what a phonetician writes — contiguous timed phoneme segments and pitch points — read
+// from glossa's plain-text score or from a Praat TextGrid (issue 5).
+//   text:      one segment per line `START_S END_S PHONEME` (seconds, contiguous, increasing),
+//              `f0 TIME_S HZ` lines for pitch points, `#` starts a comment;
+//   TextGrid:  the interval tier named `phones`, else the first interval tier; empty intervals
+//              are silence.
+// Phonemes: the French oral vowels i e ɛ a ɔ o u y ø œ ə (UTF-8 IPA or X-SAMPA i e E a O o u y 2 9
+// @), the velar stops k g, and `_` (silence). Stored in their X-SAMPA spelling.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace glossa::scores {
+
+struct Segment {
+    double start_s = 0, end_s = 0;
+    std::string phoneme;  // X-SAMPA: i e E a O o u y 2 9 @ k g _
+    int line = 0;         // where it was read (for messages)
+};
+
+struct PitchPoint {
+    double time_s = 0, f0_hz = 0;
+};
+
+struct Score {
+    std::string file;
+    std::vector<Segment> segments;   // contiguous, increasing
+    std::vector<PitchPoint> pitch;   // increasing time; empty: the default contour
+    double duration_s() const { return segments.empty() ? 0.0 : segments.back().end_s - segments.front().start_s; }
+};
+
+// The X-SAMPA name of a phoneme written in IPA or X-SAMPA, or "" if glossa does not know it.
+std::string canonicalPhoneme(const std::string& written);
+
+// Reads a score; a file starting with Praat's `File type = "ooTextFile"` is read as a TextGrid.
+// Every problem is an InputError at FILE:LINE.
+Score readScore(const std::string& path);
+Score parseScore(const std::string& text, const std::string& name);
+
+}  // namespace glossa::scores
