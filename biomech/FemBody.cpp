@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "glossa/biomech/Hyperelastic.h"
 
@@ -35,6 +36,14 @@ Eigen::Vector4d flatten(const Matrix2& P) { return {P(0, 0), P(0, 1), P(1, 0), P
 
 }  // namespace
 
+int sparseSlot(const SparseMatrix& m, int row, int col) {
+    const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
+    const int* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
+    const int* it = std::lower_bound(begin, end, row);
+    if (it == end || *it != row) throw std::logic_error("sparse pattern has no entry (" + std::to_string(row) + ", " + std::to_string(col) + ")");
+    return static_cast<int>(it - m.innerIndexPtr());
+}
+
 FemBody::FemBody(Mesh mesh, Material material) : mesh_(std::move(mesh)), material_(material) {
     material_.validate();
     const int ne = mesh_.elementCount();
@@ -66,9 +75,7 @@ FemBody::FemBody(Mesh mesh, Material material) : mesh_(std::move(mesh)), materia
         for (int r = 0; r < 8; ++r)
             for (int c = 0; c < 8; ++c) {
                 const int row = 2 * mesh_.quads[e][r / 2] + r % 2, col = 2 * mesh_.quads[e][c / 2] + c % 2;
-                const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
-                const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
-                data_[e].slot[8 * r + c] = static_cast<int>(std::lower_bound(begin, end, row) - pattern_.innerIndexPtr());
+                data_[e].slot[8 * r + c] = sparseSlot(pattern_, row, col);
             }
 }
 
@@ -158,13 +165,14 @@ Vector FemBody::lumpedMass() const {
     // Row-sum lumping: node a gets ρ·∫N_a dV, integrated at the 2×2 Gauss points.
     Vector m = Vector::Zero(dofs());
     for (int e = 0; e < mesh_.elementCount(); ++e)
-        for (int g = 0; g < 4; ++g)
+        for (int g = 0; g < 4; ++g) {
+            const auto N = bilinearShape(kXi[g] * kGauss, kEta[g] * kGauss);
             for (int a = 0; a < 4; ++a) {
-                const double Na = 0.25 * (1 + kXi[g] * kGauss * kXi[a]) * (1 + kEta[g] * kGauss * kEta[a]);
-                const double dm = material_.density_kg_m3 * Na * data_[e].gauss[g].weight;
+                const double dm = material_.density_kg_m3 * N[a] * data_[e].gauss[g].weight;
                 m[2 * mesh_.quads[e][a]] += dm;
                 m[2 * mesh_.quads[e][a] + 1] += dm;
             }
+        }
     return m;
 }
 

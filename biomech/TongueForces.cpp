@@ -8,8 +8,6 @@
 namespace glossa::biomech {
 namespace {
 
-constexpr double kSign[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-
 // Nodes on the mesh boundary (edges that belong to one element only).
 std::vector<int> boundaryNodes(const Mesh& mesh) {
     std::map<std::pair<int, int>, int> count;
@@ -43,11 +41,13 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
                 Point pt;
                 if (p.kind == FiberPoint::Kind::node) { pt.nodes = {p.node}; pt.w = {1.0}; }
                 else if (p.kind == FiberPoint::Kind::fixed) pt.fixed = p.fixed_m;
-                else
+                else {
+                    const auto N = bilinearShape(p.xi, p.eta);
                     for (int a = 0; a < 4; ++a) {
                         pt.nodes.push_back(model.mesh.quads[p.element][a]);
-                        pt.w.push_back(0.25 * (1 + p.xi * kSign[a][0]) * (1 + p.eta * kSign[a][1]));
+                        pt.w.push_back(N[a]);
                     }
+                }
                 std::vector<int> local;
                 for (int n : pt.nodes) {
                     auto it = std::find(fd.dofs.begin(), fd.dofs.end(), 2 * n);
@@ -85,28 +85,20 @@ void TongueForces::patternEntries(std::vector<Eigen::Triplet<double>>& entries) 
             for (int j = 0; j < 2; ++j) entries.emplace_back(2 * n + i, 2 * n + j, 0.0);
 }
 
-int TongueForces::slotOf(const SparseMatrix& m, int row, int col) {
-    const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
-    const int* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
-    const int* it = std::lower_bound(begin, end, row);
-    if (it == end || *it != row) throw std::logic_error("TongueForces: entry missing from the bound pattern");
-    return static_cast<int>(it - m.innerIndexPtr());
-}
-
 void TongueForces::bindPattern(const SparseMatrix& pattern) {
     for (auto& fd : fibers_) {
         fd.segment_slot.clear();
         for (const auto& seg : fd.segment_dofs) {
             std::vector<int> slots;
             for (int a : seg)
-                for (int b : seg) slots.push_back(slotOf(pattern, fd.dofs[a], fd.dofs[b]));
+                for (int b : seg) slots.push_back(sparseSlot(pattern, fd.dofs[a], fd.dofs[b]));
             fd.segment_slot.push_back(slots);
         }
     }
     node_slot_.clear();
     for (int n = 0; n < model_.mesh.nodeCount(); ++n)
         for (int i = 0; i < 2; ++i)
-            for (int j = 0; j < 2; ++j) node_slot_.push_back(slotOf(pattern, 2 * n + i, 2 * n + j));
+            for (int j = 0; j < 2; ++j) node_slot_.push_back(sparseSlot(pattern, 2 * n + i, 2 * n + j));
 }
 
 Eigen::Vector2d TongueForces::position(const Point& p, const Vector& x) const {

@@ -17,9 +17,9 @@ Eigen::Vector2d TongueModel::position(const FiberPoint& p, const std::vector<Eig
         case FiberPoint::Kind::embedded: break;
     }
     const auto& q = mesh.quads[p.element];
-    const double s[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    const auto N = bilinearShape(p.xi, p.eta);
     Eigen::Vector2d r = Eigen::Vector2d::Zero();
-    for (int a = 0; a < 4; ++a) r += 0.25 * (1 + p.xi * s[a][0]) * (1 + p.eta * s[a][1]) * x[q[a]];
+    for (int a = 0; a < 4; ++a) r += N[a] * x[q[a]];
     return r;
 }
 

@@ -14,11 +14,6 @@ namespace glossa::biomech {
 namespace {
 constexpr double kBeta = 0.25, kGamma = 0.5;
 
-int slotOf(const SparseMatrix& m, int row, int col) {
-    const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
-    const int* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
-    return static_cast<int>(std::lower_bound(begin, end, row) - m.innerIndexPtr());
-}
 }  // namespace
 
 void SimulationSettings::validate() const {
@@ -46,12 +41,12 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
     // Index maps into the joint pattern, computed once.
     const SparseMatrix& fp = body_.pattern();
     for (int c = 0; c < fp.outerSize(); ++c)
-        for (SparseMatrix::InnerIterator it(fp, c); it; ++it) fem_slot_.push_back(slotOf(pattern_, it.row(), it.col()));
-    for (int d = 0; d < body_.dofs(); ++d) diag_slot_.push_back(slotOf(pattern_, d, d));
+        for (SparseMatrix::InnerIterator it(fp, c); it; ++it) fem_slot_.push_back(sparseSlot(pattern_, it.row(), it.col()));
+    for (int d = 0; d < body_.dofs(); ++d) diag_slot_.push_back(sparseSlot(pattern_, d, d));
     for (int c = 0; c < pattern_.outerSize(); ++c)
         for (SparseMatrix::InnerIterator it(pattern_, c); it; ++it)
             if ((fixed_[it.row()] || fixed_[it.col()]) && it.row() != it.col())
-                dirichlet_off_.push_back(slotOf(pattern_, it.row(), it.col()));
+                dirichlet_off_.push_back(sparseSlot(pattern_, it.row(), it.col()));
     // K₀ for stiffness-proportional damping, in the joint pattern.
     Vector f;
     body_.internalForces(body_.referencePositions(), f, &kint_);

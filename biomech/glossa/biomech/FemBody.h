@@ -19,6 +19,10 @@ namespace glossa::biomech {
 using Vector = Eigen::VectorXd;
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
+// Position of entry (row, col) in the value array of a compressed column-major matrix; throws
+// std::logic_error when the pattern has no such entry.
+int sparseSlot(const SparseMatrix& m, int row, int col);
+
 class FemBody {
 public:
     FemBody(Mesh mesh, Material material);

@@ -9,6 +9,13 @@
 
 namespace glossa::biomech {
 
+// Bilinear shape functions N_a(ξ, η) = ¼(1 ± ξ)(1 ± η) of a quadrilateral whose nodes are at
+// natural coordinates (−1,−1), (1,−1), (1,1), (−1,1), in that (counter-clockwise) order.
+inline std::array<double, 4> bilinearShape(double xi, double eta) {
+    return {0.25 * (1 - xi) * (1 - eta), 0.25 * (1 + xi) * (1 - eta), 0.25 * (1 + xi) * (1 + eta),
+            0.25 * (1 - xi) * (1 + eta)};
+}
+
 struct Mesh {
     std::vector<Eigen::Vector2d> nodes_m;   // reference positions
     std::vector<std::array<int, 4>> quads;  // node indices, counter-clockwise

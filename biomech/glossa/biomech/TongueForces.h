@@ -92,7 +92,6 @@ private:
     void addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
                   SparseMatrix* dfdx, std::vector<RankOne>* low_rank, double& tension) const;
     void addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Report* report) const;
-    static int slotOf(const SparseMatrix& m, int row, int col);
 
     const TongueModel& model_;
     ForceSettings s_;
@@ -103,7 +102,6 @@ private:
     std::vector<int> surface_nodes_;
     std::vector<Eigen::Vector2d> hyoid_rest_;
     std::vector<int> node_slot_;  // per node: slots of its 2×2 diagonal block (xx, xy, yx, yy)
-    Vector mass_;
 };
 
 }  // namespace glossa::biomech

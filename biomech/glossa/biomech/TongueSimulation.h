@@ -90,7 +90,6 @@ private:
     int stuck_node_ = 0;                 // node of the largest Newton correction (for messages)
     std::vector<bool> fixed_;
     std::vector<double> stiffening_;
-    std::vector<int> muscle_of_command_;
     SimulationStats stats_;
 };
 
