@@ -206,11 +206,19 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     low_rank->push_back(std::move(r1));
 }
 
-// Signed distance to a wall polyline whose inner side (the tract, where the tongue is) is on the
-// left of its direction. Interior vertices use the pseudo-normal (mean of the two segment
-// normals); a point whose nearest wall point is an open end of the polyline has no contact.
-static bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p, double& depth,
-                            Eigen::Vector2d& normal) {
+// Penetration of p behind a wall polyline whose inner side (the tract, where the tongue is) is on
+// the left of its direction. The normal is continuous along the wall — the vertex pseudo-normals
+// (mean of the two segment normals) interpolated linearly along each segment — because a normal
+// that jumps where the nearest point passes a vertex makes the contact force jump too, and
+// Newton then chatters between the two sides (docs/tongue-model.md). A point whose nearest wall
+// point is an open end of the polyline has no contact.
+struct Penetration {
+    double depth = 0;
+    Eigen::Vector2d normal, ddepth_dp;  // ∂depth/∂p
+    Eigen::Matrix2d dnormal_dp;         // ∂normal/∂p
+};
+
+static bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p, Penetration& pen) {
     double best = 1e18;
     size_t seg = 0;
     double tpar = 0;
@@ -220,37 +228,56 @@ static bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::
         const double dist = (p - (w[i] + t * d)).squaredNorm();
         if (dist < best) { best = dist; seg = i; tpar = t; }
     }
+    if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
     auto segNormal = [&](size_t i) { const Eigen::Vector2d d = w[i + 1] - w[i]; return Eigen::Vector2d(-d.y(), d.x()).normalized(); };
-    Eigen::Vector2d foot = w[seg] + tpar * (w[seg + 1] - w[seg]);
-    normal = segNormal(seg);
-    if (tpar <= 0) {
-        if (seg == 0) return false;
-        normal = (segNormal(seg - 1) + segNormal(seg)).normalized();
-    } else if (tpar >= 1) {
-        if (seg + 2 == w.size()) return false;
-        normal = (segNormal(seg) + segNormal(seg + 1)).normalized();
+    auto vertexNormal = [&](size_t v) {
+        if (v == 0) return segNormal(0);
+        if (v + 1 == w.size()) return segNormal(v - 1);
+        return Eigen::Vector2d((segNormal(v - 1) + segNormal(v)).normalized());
+    };
+    const Eigen::Vector2d m = (1 - tpar) * vertexNormal(seg) + tpar * vertexNormal(seg + 1);
+    const Eigen::Vector2d d = w[seg + 1] - w[seg];
+    const Eigen::Vector2d foot = w[seg] + tpar * d;
+    pen.normal = m.normalized();
+    pen.depth = -(p - foot).dot(pen.normal);
+    if (!(pen.depth > 0 && std::sqrt(best) < 0.01)) return false;
+    // Derivatives: t = (p − w_i)·d/|d|² inside a segment (constant where the nearest point is a vertex).
+    pen.ddepth_dp = -pen.normal;
+    pen.dnormal_dp.setZero();
+    if (tpar > 0 && tpar < 1) {
+        const Eigen::Vector2d dt_dp = d / d.squaredNorm();
+        const Eigen::Matrix2d P = Eigen::Matrix2d::Identity() - pen.normal * pen.normal.transpose();
+        pen.dnormal_dp = P * (vertexNormal(seg + 1) - vertexNormal(seg)) * dt_dp.transpose() / m.norm();
+        const Eigen::Matrix2d dr_dp = Eigen::Matrix2d::Identity() - d * dt_dp.transpose();  // ∂(p − foot)/∂p
+        pen.ddepth_dp = -(dr_dp.transpose() * pen.normal + pen.dnormal_dp.transpose() * (p - foot));
     }
-    depth = -(p - foot).dot(normal);
-    return depth > 0 && std::sqrt(best) < 0.01;
+    return true;
+}
+
+// The penalty law, C¹ in the depth d: f = k·d²/(2δ) for d < δ, then k·(d − δ/2) (a kink at d = 0
+// makes Newton's matrix jump each time a node touches or leaves the wall).
+static void penalty(double k, double delta, double d, double& force, double& stiffness) {
+    if (d < delta) { force = 0.5 * k * d * d / delta; stiffness = k * d / delta; }
+    else { force = k * (d - 0.5 * delta); stiffness = k; }
 }
 
 void TongueForces::addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Report* report) const {
     for (const auto& wall : model_.walls)
         for (int node : surface_nodes_) {
-            double depth;
-            Eigen::Vector2d normal;
-            if (!wallPenetration(wall.points_m, x.segment<2>(2 * node), depth, normal)) continue;
-            const double k = s_.contact_stiffness_n_m;
-            f.segment<2>(2 * node) += k * depth * normal;
+            Penetration pen;
+            if (!wallPenetration(wall.points_m, x.segment<2>(2 * node), pen)) continue;
+            double force, k;
+            penalty(s_.contact_stiffness_n_m, s_.contact_onset_m, pen.depth, force, k);
+            f.segment<2>(2 * node) += force * pen.normal;
             if (dfdx) {
-                const Eigen::Matrix2d J = -k * normal * normal.transpose();
+                const Eigen::Matrix2d J = k * pen.normal * pen.ddepth_dp.transpose() + force * pen.dnormal_dp;
                 double* val = dfdx->valuePtr();
                 for (int i = 0; i < 2; ++i)
                     for (int j = 0; j < 2; ++j) val[node_slot_[4 * node + 2 * i + j]] += J(i, j);
             }
             if (report) {
-                report->penetration_m = std::max(report->penetration_m, depth);
-                report->contact_force_n += k * depth;
+                report->penetration_m = std::max(report->penetration_m, pen.depth);
+                report->contact_force_n += force;
             }
         }
 }

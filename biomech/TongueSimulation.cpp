@@ -13,6 +13,10 @@
 namespace glossa::biomech {
 namespace {
 constexpr double kBeta = 0.25, kGamma = 0.5;
+// Rank-one fibre terms kept in Newton's matrix: ≥ this fraction of the stiffest one. 2 % was
+// faster on vowel movements but dropped the only stiffness of the floppy blade under strong
+// styloglossus commands (Newton diverged; a /k/ closure took 25 s instead of 0.5 s).
+constexpr double kRankOneKeep = 0.002;
 
 }  // namespace
 
@@ -97,18 +101,20 @@ void TongueSimulation::evaluate(const Vector& x, const Vector& v, const std::vec
 // The Newton matrix S + Σ g_f·q_fᵀ with S sparse (factorised in lu_) and q_f = ∂F/∂x + cv·∂F/∂v:
 // Woodbury's identity gives dx = y − Z·(I + QᵀZ)⁻¹·Qᵀy with y = S⁻¹res, Z = S⁻¹U.
 void TongueSimulation::prepareNewton(const std::vector<TongueForces::RankOne>& all_terms, double cv, NewtonMatrix& nm) {
-    // Only the stiff rank-one terms enter the matrix (≥ 2 % of the stiffest fibre's |g|·|q|):
-    // barely stretched fibres add a column each but almost no stiffness, and the modified
-    // Newton iteration absorbs what is left out.
+    // Only the stiff rank-one terms enter the matrix (≥ kRankOneKeep of the stiffest fibre's
+    // |g|·|q|): barely stretched fibres add a column each but almost no stiffness, and the
+    // modified Newton iteration absorbs what is left out.
     double top = 0;
     std::vector<double> weight;
     for (const auto& r1 : all_terms) {
         weight.push_back(r1.g.cwiseAbs().maxCoeff() * (r1.dFdx + cv * r1.dFdv).cwiseAbs().maxCoeff());
         top = std::max(top, weight.back());
     }
+    std::vector<char> keep;
+    for (double w : weight) keep.push_back(w >= kRankOneKeep * top);
     std::vector<const TongueForces::RankOne*> low_rank;
     for (size_t j = 0; j < all_terms.size(); ++j)
-        if (weight[j] >= 0.02 * top) low_rank.push_back(&all_terms[j]);
+        if (keep[j]) low_rank.push_back(&all_terms[j]);
     const int k = static_cast<int>(low_rank.size()), n = body_.dofs();
     nm.has_low_rank = k > 0;
     if (!nm.has_low_rank) return;

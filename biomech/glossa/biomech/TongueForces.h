@@ -7,7 +7,7 @@
 //    muscle's λ scaled by its rest length over the muscle's longest (tongue2d.md), so the
 //    command is one λ per muscle, given as an offset from rest (negative = activation);
 //  - hyoid springs pulling the hyoid-attached nodes to their rest positions;
-//  - wall contact: a penalty force k·d along the wall's inner normal for a node that has
+//  - wall contact: a C¹ penalty force (≈ k·d) along the wall's inner normal for a node that has
 //    penetrated the palate/velum/pharynx wall by d;
 //  - optional gravity.
 // Also the per-element stiffening of active muscle regions (Payan & Perrier 1997: E rises
@@ -39,6 +39,7 @@ struct MuscleLaw {
 struct ForceSettings {
     MuscleLaw muscle;
     double contact_stiffness_n_m = 2e4;  // per node
+    double contact_onset_m = 2e-4;       // the penalty's quadratic onset (C¹ law)
     bool gravity = false;
 };
 
