@@ -32,6 +32,7 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
         longest_.push_back(longest);
         // ρ per fibre: the muscle's maximal force shared by its fibres, reached at A = saturation.
         rho_.push_back(mu.max_force_n / mu.fibers.size() / (std::exp(s_.muscle.c_per_m * s_.muscle.saturation_m) - 1));
+        fiber_max_n_.push_back(mu.max_force_n / mu.fibers.size());
         muscle_elements_.push_back(mu.elements);
     }
     for (size_t m = 0; m < model.muscles.size(); ++m)
@@ -158,6 +159,15 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
         F0 = rho * (ex - 1);
         dF0 = rho * c * ex;
     }
+    // Saturation at the fibre's share of the muscle's maximal force, F₀ ← F_max·tanh(F₀/F_max):
+    // a muscle cannot pull harder than fully activated (Zajac 1989), whereas the exponential
+    // alone reaches 500 × F_max at a /k/'s virtual target (A ≈ 80 mm) and makes the dynamics
+    // needlessly stiff. Below ≈ 0.3 F_max it changes the force by < 3 %.
+    if (ml.saturate) {
+        const double fm = fiber_max_n_[fd.muscle], th = std::tanh(F0 / fm);
+        F0 = fm * th;
+        dF0 *= 1 - th * th;
+    }
     // Force–velocity factor: Hill's hyperbola while shortening (u = −dl/dt > 0); while
     // lengthening the eccentric enhancement 1 + e·w/(w + e·k/(1 + k)), w = −u/v_max, rising to
     // 1 + e (Katz 1939: ≈ 1.8) with the same slope at u = 0, so the force is C¹ in the velocity
@@ -261,19 +271,34 @@ static void penalty(double k, double delta, double d, double& force, double& sti
     else { force = k * (d - 0.5 * delta); stiffness = k; }
 }
 
-void TongueForces::addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Report* report) const {
+void TongueForces::addContact(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv,
+                              Report* report) const {
+    const double k0 = s_.contact_stiffness_n_m, c0 = s_.contact_damping_n_s_m;
     for (const auto& wall : model_.walls)
         for (int node : surface_nodes_) {
             Penetration pen;
             if (!wallPenetration(wall.points_m, x.segment<2>(2 * node), pen)) continue;
             double force, k;
-            penalty(s_.contact_stiffness_n_m, s_.contact_onset_m, pen.depth, force, k);
-            f.segment<2>(2 * node) += force * pen.normal;
+            penalty(k0, s_.contact_onset_m, pen.depth, force, k);
+            // Normal damping −c·v_n·n, faded in with the penalty's stiffness (c·k/k₀) so it stays
+            // continuous: tissue against the palate is dissipative, and an undamped penalty rings
+            // at its own high frequency and forces tiny steps.
+            const Eigen::Vector2d vel = v.segment<2>(2 * node);
+            const double vn = vel.dot(pen.normal), c = c0 * k / k0;
+            const double dc_dd = pen.depth < s_.contact_onset_m ? c0 / s_.contact_onset_m : 0.0;
+            f.segment<2>(2 * node) += (force - c * vn) * pen.normal;
             if (dfdx) {
-                const Eigen::Matrix2d J = k * pen.normal * pen.ddepth_dp.transpose() + force * pen.dnormal_dp;
+                const Eigen::Matrix2d J = k * pen.normal * pen.ddepth_dp.transpose() + (force - c * vn) * pen.dnormal_dp -
+                                          dc_dd * vn * pen.normal * pen.ddepth_dp.transpose() -
+                                          c * pen.normal * (pen.dnormal_dp.transpose() * vel).transpose();
+                const Eigen::Matrix2d Jv = -c * pen.normal * pen.normal.transpose();
                 double* val = dfdx->valuePtr();
+                double* vval = dfdv->valuePtr();
                 for (int i = 0; i < 2; ++i)
-                    for (int j = 0; j < 2; ++j) val[node_slot_[4 * node + 2 * i + j]] += J(i, j);
+                    for (int j = 0; j < 2; ++j) {
+                        val[node_slot_[4 * node + 2 * i + j]] += J(i, j);
+                        vval[node_slot_[4 * node + 2 * i + j]] += Jv(i, j);
+                    }
             }
             if (report) {
                 report->penetration_m = std::max(report->penetration_m, pen.depth);
@@ -304,7 +329,7 @@ void TongueForces::add(const Vector& x, const Vector& v, const std::vector<doubl
         }
     }
     if (report) *report = Report{};
-    addContact(x, f, dfdx, report);
+    addContact(x, v, f, dfdx, dfdv, report);
     if (stiffening) {  // the most active muscle covering an element sets its stiffness
         stiffening->assign(model_.mesh.elementCount(), 1.0);
         for (size_t m = 0; m < names_.size(); ++m) {

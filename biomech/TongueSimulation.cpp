@@ -1,7 +1,6 @@
 #include "glossa/biomech/TongueSimulation.h"
 
 #include <Eigen/LU>
-#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,11 +11,9 @@
 
 namespace glossa::biomech {
 namespace {
-constexpr double kBeta = 0.25, kGamma = 0.5;
-// Rank-one fibre terms kept in Newton's matrix: ≥ this fraction of the stiffest one. 2 % was
-// faster on vowel movements but dropped the only stiffness of the floppy blade under strong
-// styloglossus commands (Newton diverged; a /k/ closure took 25 s instead of 0.5 s).
-constexpr double kRankOneKeep = 0.002;
+// Modified Newton: a correction larger than this fraction of the previous one means the kept
+// matrix has gone stale (IDA's convergence-rate test).
+constexpr double kConvergenceRatio = 0.3;
 
 }  // namespace
 
@@ -57,7 +54,6 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
     damping_k_ = pattern_;
     for (size_t k = 0; k < fem_slot_.size(); ++k) damping_k_.valuePtr()[fem_slot_[k]] += kint_.valuePtr()[k];
     kx_ = kv_ = jac_ = pattern_;
-    lu_.analyzePattern(pattern_);
 }
 
 std::vector<double> TongueSimulation::offsets(const MotorCommands& c, double t) const {
@@ -98,113 +94,124 @@ void TongueSimulation::evaluate(const Vector& x, const Vector& v, const std::vec
     forces_.add(x, v, lambda, r, Kx, Kv, low_rank, nullptr, nullptr);
 }
 
-// The Newton matrix S + Σ g_f·q_fᵀ with S sparse (factorised in lu_) and q_f = ∂F/∂x + cv·∂F/∂v:
-// Woodbury's identity gives dx = y − Z·(I + QᵀZ)⁻¹·Qᵀy with y = S⁻¹res, Z = S⁻¹U.
-void TongueSimulation::prepareNewton(const std::vector<TongueForces::RankOne>& all_terms, double cv, NewtonMatrix& nm) {
-    // Only the stiff rank-one terms enter the matrix (≥ kRankOneKeep of the stiffest fibre's
-    // |g|·|q|): barely stretched fibres add a column each but almost no stiffness, and the
-    // modified Newton iteration absorbs what is left out.
-    double top = 0;
-    std::vector<double> weight;
-    for (const auto& r1 : all_terms) {
-        weight.push_back(r1.g.cwiseAbs().maxCoeff() * (r1.dFdx + cv * r1.dFdv).cwiseAbs().maxCoeff());
-        top = std::max(top, weight.back());
-    }
-    std::vector<char> keep;
-    for (double w : weight) keep.push_back(w >= kRankOneKeep * top);
-    std::vector<const TongueForces::RankOne*> low_rank;
-    for (size_t j = 0; j < all_terms.size(); ++j)
-        if (keep[j]) low_rank.push_back(&all_terms[j]);
-    const int k = static_cast<int>(low_rank.size()), n = body_.dofs();
-    nm.has_low_rank = k > 0;
-    if (!nm.has_low_rank) return;
-    Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, k);
-    nm.Q = Eigen::MatrixXd::Zero(n, k);
-    for (int j = 0; j < k; ++j) {
-        const auto& r1 = *low_rank[j];
-        for (size_t a = 0; a < r1.dofs.size(); ++a) {
-            const int d = r1.dofs[a];
-            if (fixed_[d]) continue;  // the fixed rows and columns stay the identity's
-            U(d, j) = r1.g[a];
-            nm.Q(d, j) = r1.dFdx[a] + cv * r1.dFdv[a];
+// Newton's matrix: the sparse part (tissue, damping, springs, contact, the fibres' segment-local
+// terms) scattered into a dense matrix, plus every active fibre's rank-one term g·qᵀ, added on
+// the fibre's own dofs only (q = ∂F/∂x + cv·∂F/∂v); then one dense LU. At 240 dofs this is
+// cheaper than a sparse LU with a Woodbury correction of ≈ 100 columns (0.6 ms against 2 ms per
+// factorisation here) and needs no choice of which fibres to keep.
+void TongueSimulation::factorise(const std::vector<TongueForces::RankOne>& terms, double cv) {
+    const int n = body_.dofs();
+    dense_.setZero(n, n);
+    for (int c = 0; c < n; ++c)
+        for (SparseMatrix::InnerIterator it(jac_, c); it; ++it) dense_(it.row(), c) = it.value();
+    for (const auto& r1 : terms) {
+        const int m = static_cast<int>(r1.dofs.size());
+        for (int b = 0; b < m; ++b) {
+            const int db = r1.dofs[b];
+            if (fixed_[db]) continue;  // the fixed rows and columns stay the identity's
+            const double qb = r1.dFdx[b] + cv * r1.dFdv[b];
+            for (int i = 0; i < m; ++i)
+                if (!fixed_[r1.dofs[i]]) dense_(r1.dofs[i], db) += r1.g[i] * qb;
         }
     }
-    nm.Z = lu_.solve(U);
-    nm.small.compute(Eigen::MatrixXd::Identity(k, k) + nm.Q.transpose() * nm.Z);
+    lu_.compute(dense_);
 }
 
-Vector TongueSimulation::solveNewton(const NewtonMatrix& nm, const Vector& res) {
-    const Vector y = lu_.solve(res);
-    if (!nm.has_low_rank) return y;
-    return y - nm.Z * nm.small.solve(nm.Q.transpose() * y);
+Vector TongueSimulation::solveNewton(const Vector& res) const { return lu_.solve(res); }
+
+// BDF2 with variable steps (ω = h/h_prev; Hairer & Wanner II, §III.5), y' ≈ α₀y_{n+1} + α₁y_n + α₂y_{n−1}
+// applied to x and to v, so that v_{n+1} and a_{n+1} are functions of x_{n+1} alone. The first
+// step, and a step more than 2.4 times its predecessor (where variable-step BDF2 loses its
+// zero-stability), use backward Euler.
+TongueSimulation::Bdf TongueSimulation::bdfCoefficients(const State& s, double h) {
+    const double w = s.h_prev > 0 ? h / s.h_prev : 0;
+    if (s.h_prev <= 0 || w > 2.4) return {1 / h, -1 / h, 0};
+    return {(1 + 2 * w) / ((1 + w) * h), -(1 + w) / h, w * w / ((1 + w) * h)};
 }
 
-bool TongueSimulation::step(double t, double h, const std::vector<double>& lambda, Vector& x, Vector& v, Vector& a,
-                            int& bad) {
-    const Vector x0 = x, v0 = v, a0 = a;
+// The residual M·a − r(x, v) at the iterate x_{n+1} (free dofs only); with `jacobian`, also
+// Newton's matrix J = α₀²·M − ∂r/∂x − α₀·∂r/∂v, factorised.
+bool TongueSimulation::bdfResidual(const State& s0, const Bdf& c, const std::vector<double>& lambda, const Vector& xn,
+                                   bool jacobian, Vector& res, Vector& vn, Vector& an, int& bad) {
+    vn = c.a0 * xn + c.a1 * s0.x + (c.a2 != 0 ? Vector(c.a2 * s0.x_prev) : Vector::Zero(xn.size()));
+    an = c.a0 * vn + c.a1 * s0.v + (c.a2 != 0 ? Vector(c.a2 * s0.v_prev) : Vector::Zero(xn.size()));
+    std::vector<TongueForces::RankOne> low_rank;
+    Vector r;
+    bool ok;
+    evaluate(xn, vn, lambda, r, jacobian ? &kx_ : nullptr, jacobian ? &kv_ : nullptr, jacobian ? &low_rank : nullptr, ok, bad);
+    if (!ok) return false;
+    res = r - mass_.cwiseProduct(an);  // = 0 at the solution
+    for (int d = 0; d < body_.dofs(); ++d)
+        if (fixed_[d]) res[d] = 0;
+    if (!jacobian) return res.allFinite();
+    double* J = jac_.valuePtr();
+    const double* kx = kx_.valuePtr();
+    const double* kv = kv_.valuePtr();
+    for (int k = 0; k < jac_.nonZeros(); ++k) J[k] = -kx[k] - c.a0 * kv[k];
+    for (int d = 0; d < body_.dofs(); ++d) J[diag_slot_[d]] += mass_[d] * c.a0 * c.a0;
+    for (int k : dirichlet_off_) J[k] = 0;
+    for (int d = 0; d < body_.dofs(); ++d)
+        if (fixed_[d]) J[diag_slot_[d]] = 1;
+    ++stats_.factorizations;
+    factorise(low_rank, c.a0);
+    newton_a0_ = c.a0;
+    return res.allFinite();
+}
+
+// One step by a damped, modified Newton method. The muscles' force–velocity law is sigmoid in
+// the fibres' speed (Hill's hyperbola below rest, the eccentric branch above), and with α₀ ≈ 10³
+// s⁻¹ a correction of 0.1 mm is a speed change far beyond its curved part: full Newton steps
+// can overshoot from one branch to the other and cycle. So a correction is halved (up to 4
+// times) until the residual's norm decreases (backtracking; Dennis & Schnabel 1996, §6.3).
+bool TongueSimulation::step(double h, const std::vector<double>& lambda, State& s, int& bad) {
+    const State& s0 = s;
     {   // Tissue stiffening follows the muscle forces with the step's start state (explicit in
         // this one coupling), so that within the step Newton solves one fixed residual.
         Vector scratch = Vector::Zero(body_.dofs());
-        forces_.add(x0, v0, lambda, scratch, nullptr, nullptr, nullptr, &stiffening_, nullptr);
+        forces_.add(s0.x, s0.v, lambda, scratch, nullptr, nullptr, nullptr, &stiffening_, nullptr);
     }
-    Vector xn = x0 + h * v0 + h * h * (0.5 - kBeta) * a0 + h * h * kBeta * a0;  // predictor: a_{n+1} = a_n
+    const Bdf c = bdfCoefficients(s0, h);
+    Vector xn = s0.x + h * s0.v + 0.5 * h * h * s0.a;  // predictor (Taylor; also the error reference)
     for (int d = 0; d < body_.dofs(); ++d)
-        if (fixed_[d]) xn[d] = x0[d];
-    Vector r;
-    std::vector<TongueForces::RankOne> low_rank;
-    bool force_refresh = false;
-    double last_dx = 0;
+        if (fixed_[d]) xn[d] = s0.x[d];
+    const Vector predicted = xn;
+    // A new factorisation when α₀ moved by more than the reuse ratio, when the previous step
+    // converged slowly, when the corrections stop shrinking fast (the kept matrix has gone
+    // stale: IDA's convergence-rate test), and every few iterations.
+    const bool stale = newton_a0_ <= 0 || c.a0 > newton_a0_ * s_.jacobian_reuse_ratio || c.a0 * s_.jacobian_reuse_ratio < newton_a0_;
+    bool refresh = stale || slow_step_;
+    Vector res, vn, an;
+    if (!bdfResidual(s0, c, lambda, xn, refresh, res, vn, an, bad)) return false;
+    double norm = res.norm(), last_dx = 0;
     for (int it = 0; it < s_.max_newton_iterations; ++it) {
         ++stats_.newton_iterations;
-        const Vector an = (xn - x0 - h * v0) / (kBeta * h * h) - (0.5 / kBeta - 1) * a0;
-        const Vector vn = v0 + h * ((1 - kGamma) * a0 + kGamma * an);
-        bool ok;
-        // A new factorisation when the step size moved by more than the reuse ratio, when the
-        // previous step converged slowly, when the corrections stop shrinking fast (the kept
-        // matrix has gone stale: IDA's convergence-rate test), and every few iterations.
-        const bool stale = newton_h_ <= 0 || h > newton_h_ * s_.jacobian_reuse_ratio || h * s_.jacobian_reuse_ratio < newton_h_;
-        const bool refresh = (it == 0 && (stale || slow_step_)) || force_refresh ||
-                             (it > 0 && it % s_.jacobian_refresh == 0);
-        force_refresh = false;
-        evaluate(xn, vn, lambda, r, refresh ? &kx_ : nullptr, refresh ? &kv_ : nullptr, refresh ? &low_rank : nullptr, ok, bad);
-        if (!ok) return false;
-        Vector res = r - mass_.cwiseProduct(an);  // = 0 at the solution
-        for (int d = 0; d < body_.dofs(); ++d)
-            if (fixed_[d]) res[d] = 0;
-        const double cv = kGamma / (kBeta * h);
-        if (refresh) {
-            // J = M/(βh²) − ∂r/∂x − ∂r/∂v·γ/(βh), fixed dofs as identity rows and columns.
-            double* J = jac_.valuePtr();
-            const double* kx = kx_.valuePtr();
-            const double* kv = kv_.valuePtr();
-            for (int k = 0; k < jac_.nonZeros(); ++k) J[k] = -kx[k] - cv * kv[k];
-            for (int d = 0; d < body_.dofs(); ++d) J[diag_slot_[d]] += mass_[d] / (kBeta * h * h);
-            for (int k : dirichlet_off_) J[k] = 0;
-            for (int d = 0; d < body_.dofs(); ++d)
-                if (fixed_[d]) J[diag_slot_[d]] = 1;
-            lu_.factorize(jac_);
-            newton_h_ = -1;
-            if (lu_.info() != Eigen::Success) return false;
-            prepareNewton(low_rank, cv, newton_);
-            newton_h_ = h;
+        if (refresh && it > 0 && !bdfResidual(s0, c, lambda, xn, true, res, vn, an, bad)) return false;
+        const Vector dx = solveNewton(res);
+        if (!dx.allFinite()) return false;
+        double alpha = 1;
+        Vector xt, rt, vt, at;
+        for (int ls = 0;; ++ls) {
+            xt = xn + alpha * dx;
+            if (bdfResidual(s0, c, lambda, xt, false, rt, vt, at, bad) && (rt.norm() < norm || ls == 4)) break;
+            if (ls == 4) return false;
+            alpha *= 0.5;
         }
-        const Vector dx = solveNewton(newton_, res);
-        xn += dx;
-        if (!xn.allFinite()) return false;
+        xn = xt; res = rt; vn = vt; an = at;
+        norm = rt.norm();
         int worst_dof = 0;
-        const double dx_norm = dx.cwiseAbs().maxCoeff(&worst_dof);
+        const double dx_norm = alpha * dx.cwiseAbs().maxCoeff(&worst_dof);
         stuck_node_ = worst_dof / 2;
-        if (it > 0 && !refresh && dx_norm > 0.3 * last_dx) force_refresh = true;
+        const bool slow = alpha < 1 || (it > 0 && dx_norm > kConvergenceRatio * last_dx);
         last_dx = dx_norm;
         if (dx_norm < s_.newton_tolerance_m) {
             slow_step_ = it >= 4;
-            x = xn;
-            a = (xn - x0 - h * v0) / (kBeta * h * h) - (0.5 / kBeta - 1) * a0;
-            v = v0 + h * ((1 - kGamma) * a0 + kGamma * a);
+            s.error_m = 0.5 * (xn - predicted).cwiseAbs().maxCoeff();
+            s.x_prev = s0.x; s.v_prev = s0.v; s.h_prev = h;
+            s.x = xn; s.v = vn; s.a = an;
             return true;
         }
+        refresh = slow || (it + 1) % s_.jacobian_refresh == 0;
     }
-    (void)t;
     return false;
 }
 
@@ -240,42 +247,42 @@ TongueFrame TongueSimulation::frame(double t, const Vector& x, const std::vector
 std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, double t0, double t1,
                                                const std::function<void(double)>& progress) {
     stats_ = {};
-    newton_h_ = -1;
+    newton_a0_ = -1;
     slow_step_ = false;
-    Vector x = body_.referencePositions(), v = Vector::Zero(body_.dofs()), a = Vector::Zero(body_.dofs());
+    State st;
+    st.x = body_.referencePositions();
+    st.v = st.a = Vector::Zero(body_.dofs());
     std::vector<double> breaks;  // command breakpoints and frame times: steps land on them
     const long nframes = std::lround((t1 - t0) / s_.frame_s);
     for (long k = 0; k <= nframes; ++k) breaks.push_back(t0 + k * s_.frame_s);
     for (double tc : commands.time_s)
         if (tc > t0 && tc < t1) breaks.push_back(tc);
     std::sort(breaks.begin(), breaks.end());
-    std::vector<TongueFrame> frames{frame(t0, x, offsets(commands, t0))};
+    std::vector<TongueFrame> frames{frame(t0, st.x, offsets(commands, t0))};
     double t = t0, h = s_.initial_step_s;
     size_t next_frame = 1;
     for (size_t b = 1; b < breaks.size(); ++b) {
         while (t < breaks[b] - 1e-12) {
             const double hs = std::min(h, breaks[b] - t);
             const std::vector<double> lambda = offsets(commands, t + hs);
-            Vector xs = x, vs = v, as = a;
+            State trial = st;
             int bad = -1;
-            if (!step(t, hs, lambda, xs, vs, as, bad)) {
+            if (!step(hs, lambda, trial, bad)) {
                 ++stats_.rejected;
-                newton_h_ = -1;  // a stale matrix may be why it failed
+                newton_a0_ = -1;  // a stale matrix may be why it failed
                 h = 0.5 * hs;
-                if (h < s_.min_step_s)
-                    throw SimulationError(failureMessage(t, bad, x));
+                if (h < s_.min_step_s) throw SimulationError(failureMessage(t, bad, st.x));
                 continue;
             }
-            // Zienkiewicz–Xie local error estimate; accept or retry with a smaller step.
-            double err = 0;
-            for (int d = 0; d < body_.dofs(); ++d) err = std::max(err, std::abs((kBeta - 1.0 / 6) * hs * hs * (as[d] - a[d])));
+            // Local error (corrector − predictor, ∝ h³); accept or retry with a smaller step.
+            const double err = trial.error_m;
             const double factor = std::clamp(0.9 * std::cbrt(s_.tolerance_m / std::max(err, 1e-30)), 0.3, 2.0);
             if (err > s_.tolerance_m && hs > s_.min_step_s * 4) {
                 ++stats_.rejected;
                 h = hs * factor;
                 continue;
             }
-            x = xs; v = vs; a = as;
+            st = std::move(trial);
             t += hs;
             ++stats_.steps;
             // Change the step only for a clear gain or need, so the factorised Newton matrix of
@@ -283,7 +290,7 @@ std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, do
             if (factor < 0.8 || factor > 1.5) h = std::min(s_.max_step_s, std::max(hs, h) * factor);
         }
         if (next_frame <= static_cast<size_t>(nframes) && std::abs(breaks[b] - (t0 + next_frame * s_.frame_s)) < 1e-12) {
-            frames.push_back(frame(t, x, offsets(commands, t)));
+            frames.push_back(frame(t, st.x, offsets(commands, t)));
             ++next_frame;
             if (progress) progress((t - t0) / (t1 - t0));
         }

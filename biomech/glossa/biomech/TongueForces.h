@@ -7,8 +7,8 @@
 //    muscle's λ scaled by its rest length over the muscle's longest (tongue2d.md), so the
 //    command is one λ per muscle, given as an offset from rest (negative = activation);
 //  - hyoid springs pulling the hyoid-attached nodes to their rest positions;
-//  - wall contact: a C¹ penalty force (≈ k·d) along the wall's inner normal for a node that has
-//    penetrated the palate/velum/pharynx wall by d;
+//  - wall contact: a C¹ penalty force (≈ k·d), with normal damping, along the wall's inner normal
+//    for a node that has penetrated the palate/velum/pharynx wall by d;
 //  - optional gravity.
 // Also the per-element stiffening of active muscle regions (Payan & Perrier 1997: E rises
 // linearly with activation from rest to ≈ 16× at maximal contraction).
@@ -28,6 +28,7 @@ struct MuscleLaw {
     // ρ per muscle: F reaches the muscle's maximal force at A = saturation (25 mm: a command of
     // −15 mm then gives ≈ 28 % of it at rest length). An assumption, see docs/tongue-model.md.
     double saturation_m = 0.025;
+    bool saturate = false;           // F₀ ≤ the fibre's share of F_max, smoothly (tanh)
     // Hill force–velocity while shortening, f_v = (1 − u/v_max)/(1 + u/(k·v_max)), with v_max in
     // rest lengths per second (≈ 10 L₀/s; Zajac 1989) and curvature k = 0.25 (Hill 1938).
     double shortening_speed_max_per_s = 10;
@@ -40,6 +41,7 @@ struct ForceSettings {
     MuscleLaw muscle;
     double contact_stiffness_n_m = 2e4;  // per node
     double contact_onset_m = 2e-4;       // the penalty's quadratic onset (C¹ law)
+    double contact_damping_n_s_m = 10;   // normal damping per node: ≈ 2·√(k·m), critical for a surface node
     bool gravity = false;
 };
 
@@ -92,12 +94,13 @@ private:
     Eigen::Vector2d position(const Point& p, const Vector& x) const;
     void addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
                   SparseMatrix* dfdx, std::vector<RankOne>* low_rank, double& tension) const;
-    void addContact(const Vector& x, Vector& f, SparseMatrix* dfdx, Report* report) const;
+    void addContact(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv,
+                    Report* report) const;
 
     const TongueModel& model_;
     ForceSettings s_;
     std::vector<std::string> names_;
-    std::vector<double> longest_, rho_;
+    std::vector<double> longest_, rho_, fiber_max_n_;  // per muscle
     std::vector<FiberData> fibers_;
     std::vector<std::vector<int>> muscle_elements_;
     std::vector<int> surface_nodes_;

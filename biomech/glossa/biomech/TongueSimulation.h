@@ -1,18 +1,18 @@
 // TongueSimulation: the tongue's motion under motor commands,
 //   M·a + C·v + f_int(x) = f_muscles(x, v) + f_hyoid(x) + f_contact(x) (+ gravity),
 // with Rayleigh damping C = α·M + β·K₀ (K₀: tangent at rest; Buchaillard 2009), integrated by
-// the implicit trapezoidal Newmark scheme (β = ¼, γ = ½) with a modified Newton method on the full
-// analytic Jacobian — a sparse part (pattern analysed once, sparse LU) plus one rank-one term per
-// stiff active muscle fibre, solved by the Woodbury identity; factorised at the step's first iteration
-// and every few iterations after — and adaptive steps controlled by the
-// Zienkiewicz–Xie (1991) local error estimate e = (β − ⅙)·h²·(a_{n+1} − a_n).
+// the variable-step BDF2 (L-stable: the muscles' force–velocity and λ-damping terms make the
+// system stiff, and the trapezoidal rule let those modes ring) with a damped modified Newton method on the
+// full analytic Jacobian (tissue, damping, springs, contact, and every active fibre's rank-one
+// term; one dense LU, kept across steps of similar size and refreshed when convergence slows;
+// corrections halved until the residual decreases) and adaptive steps controlled by the
+// local error estimate ½·|x_{n+1} − x_pred| (Milne's device with a Taylor predictor).
 // The stiffening of active muscle regions is set from the muscle forces at the start of each
 // step (the only explicit coupling). Steps land on every output frame and command breakpoint. A step whose Newton
 // iteration fails or inverts an element is retried at half the step; below the minimum step
 // the run stops with a SimulationError naming the time and the element.
 #pragma once
 #include <Eigen/LU>
-#include <Eigen/SparseLU>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,10 +27,13 @@ namespace glossa::biomech {
 struct SimulationSettings {
     ForceSettings forces;
     double frame_s = 0.005;
-    double tolerance_m = 1e-5;      // local displacement error per step (positions move < 0.01 mm vs 2 µm)
+    // Local displacement error per step, and Newton's correction. Against 2 µm / 10 nm the /kVk/
+    // examples move the dorsum by < 0.02 mm and the vowels' exact formants by < 0.2 %
+    // (docs/tongue-model.md), at a third of the cost of 10 µm / 0.1 µm.
+    double tolerance_m = 1e-4;
     double initial_step_s = 5e-4, min_step_s = 1e-5, max_step_s = 0.005;  // s
     int max_newton_iterations = 12;
-    double newton_tolerance_m = 1e-7;  // Newton correction, m
+    double newton_tolerance_m = 3e-6;  // Newton correction, m
     int jacobian_refresh = 6;          // modified Newton: a new factorisation every this many iterations
     double jacobian_reuse_ratio = 2.0; // reuse the matrix for step sizes within this factor of its own
     void validate() const;          // throws std::invalid_argument
@@ -44,7 +47,7 @@ struct TongueFrame {
 };
 
 struct SimulationStats {
-    int steps = 0, rejected = 0, newton_iterations = 0;
+    int steps = 0, rejected = 0, newton_iterations = 0, factorizations = 0;
 };
 
 class TongueSimulation {
@@ -59,17 +62,22 @@ public:
 
 private:
     std::vector<double> offsets(const MotorCommands& c, double t) const;
-    bool step(double t, double h, const std::vector<double>& lambda, Vector& x, Vector& v, Vector& a, int& bad) ;
     void evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda, Vector& r, SparseMatrix* Kx,
                   SparseMatrix* Kv, std::vector<TongueForces::RankOne>* low_rank, bool& ok, int& bad);
-    // The Newton matrix S + U·Qᵀ: S factorised in lu_, U and Q from the active fibres.
-    struct NewtonMatrix {
-        Eigen::MatrixXd Z, Q;                     // Z = S⁻¹U
-        Eigen::PartialPivLU<Eigen::MatrixXd> small;  // I + QᵀZ
-        bool has_low_rank = false;
+    struct State {
+        Vector x, v, a, x_prev, v_prev;  // now and one step back
+        double h_prev = 0;               // 0: no history yet
+        double error_m = 0;              // the last step's local error estimate
     };
-    void prepareNewton(const std::vector<TongueForces::RankOne>& low_rank, double cv, NewtonMatrix& nm);
-    Vector solveNewton(const NewtonMatrix& nm, const Vector& res);
+    struct Bdf {
+        double a0, a1, a2;
+    };
+    static Bdf bdfCoefficients(const State& s, double h);
+    bool bdfResidual(const State& s0, const Bdf& c, const std::vector<double>& lambda, const Vector& xn, bool jacobian,
+                     Vector& res, Vector& vn, Vector& an, int& bad);
+    bool step(double h, const std::vector<double>& lambda, State& s, int& bad);
+    void factorise(const std::vector<TongueForces::RankOne>& terms, double cv);
+    Vector solveNewton(const Vector& res) const;
     TongueFrame frame(double t, const Vector& x, const std::vector<double>& lambda);
     std::string failureMessage(double t, int inverted_element, const Vector& x) const;
 
@@ -82,10 +90,10 @@ private:
     std::vector<int> fem_slot_;          // FEM tangent value k → joint pattern value index
     std::vector<int> diag_slot_;         // per dof: its diagonal entry
     std::vector<int> dirichlet_off_;     // entries zeroed for fixed dofs (off-diagonal)
-    Eigen::SparseLU<SparseMatrix> lu_;   // pattern analysed once
     SparseMatrix kint_, kx_, kv_, jac_;  // work matrices (fixed patterns)
-    NewtonMatrix newton_;                // kept across steps of the same size (as IDA does)
-    double newton_h_ = -1;               // the step size newton_ was made for; < 0: none
+    Eigen::MatrixXd dense_;              // Newton's matrix
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;  // kept across steps of similar size (as IDA does)
+    double newton_a0_ = -1;              // the α₀ lu_ was made for; < 0: none
     bool slow_step_ = false;             // the last step needed many iterations: refresh at once
     int stuck_node_ = 0;                 // node of the largest Newton correction (for messages)
     std::vector<bool> fixed_;
