@@ -126,6 +126,16 @@ TongueModel fromJson(const json& j) {
         m.lips.opening_height_m = lj.value("opening_height_m", m.lips.opening_height_m);
         m.lips.opening_width_m = lj.value("opening_width_m", m.lips.opening_width_m);
     }
+    if (j.contains("area_function")) {
+        const json& aj = j.at("area_function");
+        m.grid_area_scale = aj.value("area_scale", 1.0);
+        for (const auto& gj : aj.at("grid"))
+            m.grid.push_back({point(gj.at("inner")), point(gj.at("outer")), gj.at("alpha").get<double>(), gj.at("beta").get<double>()});
+        if (aj.contains("larynx")) {
+            const json& lj = aj.at("larynx");
+            m.larynx_law = {lj.at("length_m").get<double>(), lj.at("alpha").get<double>(), lj.at("beta").get<double>()};
+        }
+    }
     for (const auto& wj : j.at("walls")) {
         Wall w;
         w.name = wj.at("name").get<std::string>();

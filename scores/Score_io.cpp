@@ -123,4 +123,24 @@ Score parseScore(const std::string& text, const std::string& name) {
 
 Score readScore(const std::string& path) { return parseScore(readTextFile(path), path); }
 
+std::string ipaPhoneme(const std::string& x) {
+    static const std::map<std::string, std::string> table = {
+        {"E", "ɛ"}, {"O", "ɔ"}, {"2", "ø"}, {"9", "œ"}, {"@", "ə"}, {"_", ""}};
+    const auto it = table.find(x);
+    return it == table.end() ? x : it->second;
+}
+
+std::string formatTextGrid(const std::vector<Segment>& segments, double xmin_s, double xmax_s) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = " << xmin_s << "\nxmax = " << xmax_s
+      << "\ntiers? <exists>\nsize = 1\nitem []:\n    item [1]:\n        class = \"IntervalTier\"\n"
+      << "        name = \"phones\"\n        xmin = " << xmin_s << "\n        xmax = " << xmax_s
+      << "\n        intervals: size = " << segments.size() << "\n";
+    for (size_t i = 0; i < segments.size(); ++i)
+        o << "        intervals [" << i + 1 << "]:\n            xmin = " << segments[i].start_s
+          << "\n            xmax = " << segments[i].end_s << "\n            text = \"" << ipaPhoneme(segments[i].phoneme) << "\"\n";
+    return o.str();
+}
+
 }  // namespace glossa::scores

@@ -15,5 +15,6 @@ Runner addTubeCommand(CLI::App& app);
 Runner addFormantsCommand(CLI::App& app);
 Runner addModelCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);
+Runner addRenderCommand(CLI::App& app);
 
 }  // namespace glossa::tools

@@ -2,6 +2,9 @@
 //   transfer   exact formants and spectrum of an area function
 //   tube       Kelly–Lochbaum audio of an area function or a sequence of them
 //   formants   Praat-compatible LPC formant tracking of any recording
+//   model      the tongue model: muscles, figure
+//   simulate   the FEM tongue under λ commands
+//   render     a phoneme score → speech (the main job)
 #include <iostream>
 #include <map>
 
@@ -24,6 +27,7 @@ int main(int argc, char** argv) {
     add(addFormantsCommand);
     add(addModelCommand);
     add(addSimulateCommand);
+    add(addRenderCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -31,7 +31,10 @@ Payan 2009; Gérard et al. 2006; ArtiSynth port), the mid-sagittal plane y = 0 o
   7. outlines for the vocal tract (not contact surfaces): the anterior laryngopharynx below the
      tongue (Maeda's inner contour below the GIPSA tongue's lowest node, then his larynx front
      point) and the larynx (front and rear points); the lip region as Maeda models it, a tube
-     ahead of the incisors (length 10 mm, rest opening 10 mm × 45 mm: assumed neutral values).
+     ahead of the incisors (length 10 mm, rest opening 10 mm × 45 mm: assumed neutral values);
+  8. for the area function: Maeda's 31 semi-polar grid lines, registered the same way, with his
+     α, β for speaker PB and his ×1.4 area factor (area-function/alpha_beta_maeda_pb.tsv); for
+     the laryngeal tube (20 mm above the glottis, assumed) Soquet et al.'s larynx law.
 """
 import csv, json, math, os, sys
 
@@ -52,6 +55,16 @@ def lower_incisor_and_floor(upper_tip):
     base = (tip[0] - 0.010 * math.sin(tilt), tip[1] - 0.010 * math.cos(tilt))
     floor = (base[0] - 0.021, base[1] - 0.003)
     return [[round(c, 9) for c in q] for q in (floor, base, tip)]
+
+def maeda_grid(ref):
+    """Maeda's semi-polar grid lines (inner → outer end), registered like the rest of his outline,
+    with his α, β for speaker PB (area-function/alpha_beta_maeda_pb.tsv)."""
+    maeda = json.load(open(os.path.join(ref, "area-function", "maeda_neutral_outline_cm.json")))
+    with open(os.path.join(ref, "area-function", "alpha_beta_maeda_pb.tsv")) as fh:
+        rows = [r for r in csv.reader((l for l in fh if not l.startswith("#")), delimiter="\t")][1:]
+    ab = {int(r[0]): (float(r[1]), float(r[2])) for r in rows}
+    return [{"inner": list(maeda_to_2d(a)), "outer": list(maeda_to_2d(b)), "alpha": ab[k + 1][0], "beta": ab[k + 1][1]}
+            for k, (a, b) in enumerate(zip(maeda["grid_inner_cm"], maeda["grid_outer_cm"]))]
 
 def to2d(p):
     return (round(X_REF - p[0], 9), round(p[2], 9))
@@ -253,6 +266,12 @@ def main():
         ],
         "lips": {"source": "assumed neutral values for the lip tube of Maeda's model (Maeda 1990)", "length_m": 0.010,
                  "opening_height_m": 0.010, "opening_width_m": 0.045},
+        "area_function": {"source": "Maeda's semi-polar grid and alpha-beta for speaker PB (Maeda 1990; VTCalcs pb1_spec.dat), "
+                          "registered with the outline; A[cm2] = area_scale * alpha * w[cm]^beta",
+                          "area_scale": 1.4, "grid": maeda_grid(ref),
+                          "larynx": {"source": "Soquet et al. 2002 region 1 (larynx), male row (alpha_beta_soquet2002.tsv); "
+                                               "length: the epilarynx tube above the glottis, assumed 20 mm",
+                                     "length_m": 0.020, "alpha": 0.78, "beta": 0.70}},
         "thickness_m": 0.035,
         "material": {"law": "yeoh", "c10_pa": 1037, "c20_pa": 486, "poisson": 0.49, "density_kg_m3": 1040,
                      "rayleigh_mass_per_s": 40, "rayleigh_stiffness_s": 0.005},

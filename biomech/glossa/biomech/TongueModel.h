@@ -53,6 +53,17 @@ struct TongueModel {
     struct Lips {
         double length_m = 0.010, opening_height_m = 0.010, opening_width_m = 0.045;
     } lips;                                // the lip tube ahead of the incisors (rest values)
+    // The speaker's semi-polar grid for the area function (Maeda 1990), glottis → lips: each line
+    // from its inner to its outer end, with the law A[cm²] = grid_area_scale·α·w[cm]^β.
+    struct GridLine {
+        Eigen::Vector2d inner_m, outer_m;
+        double alpha = 1, beta = 1;
+    };
+    std::vector<GridLine> grid;
+    double grid_area_scale = 1;
+    struct LarynxLaw {
+        double length_m = 0, alpha = 1, beta = 1;  // the laryngeal tube's own law, A[cm²] = α·w[cm]^β
+    } larynx_law;
 
     Eigen::Vector2d position(const FiberPoint& p, const std::vector<Eigen::Vector2d>& x) const;
     double fiberLength(const Fiber& f, const std::vector<Eigen::Vector2d>& x) const;

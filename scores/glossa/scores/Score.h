@@ -38,3 +38,14 @@ Score readScore(const std::string& path);
 Score parseScore(const std::string& text, const std::string& name);
 
 }  // namespace glossa::scores
+
+namespace glossa::scores {
+
+// A Praat long-text TextGrid with one interval tier `phones` holding the segments (IPA labels,
+// `_` as an empty interval), over xmin..xmax.
+std::string formatTextGrid(const std::vector<Segment>& segments, double xmin_s, double xmax_s);
+
+// The IPA spelling of an X-SAMPA phoneme glossa knows ("" for silence).
+std::string ipaPhoneme(const std::string& xsampa);
+
+}  // namespace glossa::scores

@@ -1,0 +1,65 @@
+// MidSagittal_to_AreaFunction: the vocal tract's mid-sagittal outline → its area function, after
+// Maeda (1990) "Compensatory articulation during speech" (semi-polar grid, α-β law, lip tube):
+//  1. every grid line cuts the outline: from the outermost crossing of the inner contour (tongue,
+//     laryngopharynx, floor of the mouth) to the first crossing of the outer one (larynx,
+//     pharynx, velum, palate, incisor) beyond it; a line the tongue has reached gives d = 0;
+//  2. the sagittal width is the cut corrected for the line's obliquity to the midline,
+//     w = d·|sin ∠(cut, midline)| (the cos correction of the GIPSA code, Soquet et al. 2002);
+//  3. A = scale·α·w^β (cm, cm²; Heinz & Stevens 1964; Maeda's α, β per grid line), except in
+//     the laryngeal tube just above the glottis, which has its own law (Soquet et al. 2002);
+//  4. the midline runs through the cuts' midpoints; each stretch between two cuts becomes two
+//     half sections with the areas of its two cuts, so an occlusion at one line is a zero area
+//     (a mean over the stretch would never close);
+//  5. the lips: a tube of the given length with the area of an ellipse of the given opening
+//     (Maeda: A = π·(h/2)·(w/2)), as two equal sections.
+// The first cut is the glottis itself (a given segment across the larynx), not a grid line.
+#pragma once
+#include <vector>
+
+#include "glossa/acoustics/AreaFunction.h"
+
+namespace glossa::acoustics {
+
+struct Point2 {
+    double x_m = 0, y_m = 0;
+};
+using Polyline = std::vector<Point2>;
+
+struct SagittalGridLine {
+    Point2 inner, outer;    // the line's ends, inner (tongue side) → outer (wall side)
+    double alpha = 1, beta = 1;  // A[cm²] = scale·α·w[cm]^β
+};
+
+struct SagittalGrid {
+    std::vector<SagittalGridLine> lines;  // glottis → lips
+    double area_scale = 1;                // Maeda's ×1.4 for speaker PB
+    // The laryngeal tube: cuts within this distance of the glottis (along the midline, the
+    // glottis included) use the larynx law A[cm²] = α·w^β instead (Soquet et al. 2002, region 1;
+    // a pharyngeal law there makes the epilarynx 3–4× too wide). Length 0: no larynx law.
+    double larynx_length_m = 0, larynx_alpha = 1, larynx_beta = 1;
+};
+
+struct MidSagittalOutline {
+    Polyline inner, outer;                 // each from the larynx up to the mouth
+    Point2 glottis_inner, glottis_outer;   // the glottis: the area function's first cut
+};
+
+struct LipTube {
+    double length_m = 0.01, opening_height_m = 0.01, opening_width_m = 0.045;
+    double area_m2() const;
+};
+
+// One grid line's cut, for figures and tests.
+struct SagittalCut {
+    int line = -1;             // grid line index; -1 for the glottis
+    Point2 inner, outer;       // where the contours cross it (equal when closed)
+    double width_m = 0, area_m2 = 0;
+};
+
+// The area function glottis → lips. Grid lines that do not cross both contours are left out
+// (below the glottis, beyond the incisors). Throws std::invalid_argument when fewer than two
+// lines cut the outline.
+AreaFunction midSagittalToAreaFunction(const SagittalGrid& grid, const MidSagittalOutline& outline,
+                                       const LipTube& lips, std::vector<SagittalCut>* cuts = nullptr);
+
+}  // namespace glossa::acoustics

@@ -1,0 +1,113 @@
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include <toml++/toml.h>
+
+#include "glossa/CsvTable.h"
+#include "glossa/InputError.h"
+#include "glossa/scores/PhonemeTargets.h"
+#include "glossa/scores/Score.h"
+
+namespace glossa::scores {
+
+namespace {
+
+int lineOf(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+double number(const toml::node& n, const std::string& file, const std::string& what, double lo, double hi) {
+    const auto v = n.value<double>();
+    if (!v || !std::isfinite(*v)) throw InputError(file, lineOf(n), what + " must be a number");
+    if (*v < lo || *v > hi)
+        throw InputError(file, lineOf(n), what + " = " + std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " +
+                                               std::to_string(hi) + "]");
+    return *v;
+}
+
+PhonemeTarget readPhoneme(const toml::table& t, const std::string& file) {
+    PhonemeTarget p;
+    for (const auto& [key, node] : t) {
+        const std::string k(key.str());
+        if (k == "lambda_mm") {
+            const toml::table* lt = node.as_table();
+            if (!lt) throw InputError(file, lineOf(node), "lambda_mm must be a table of muscle = mm");
+            for (const auto& [m, v] : *lt)
+                p.lambda_offset_m[std::string(m.str())] = 1e-3 * number(v, file, "λ offset of " + std::string(m.str()), -100, 100);
+        } else if (k == "lip_height_mm") p.lip_height_m = 1e-3 * number(node, file, k, 0, 40);
+        else if (k == "lip_width_mm") p.lip_width_m = 1e-3 * number(node, file, k, 1, 80);
+        else if (k == "lip_length_mm") p.lip_length_m = 1e-3 * number(node, file, k, 2, 40);
+        else if (k == "aspiration_ms") p.aspiration_s = 1e-3 * number(node, file, k, 0, 200);
+        else if (k == "stop") {
+            if (!node.is_boolean()) throw InputError(file, lineOf(node), "stop must be true or false");
+            p.stop = node.value_or(false);
+        } else if (k == "glottis") {
+            const std::string g = node.value_or(std::string());
+            if (g == "voiced") p.glottis = Glottis::voiced;
+            else if (g == "voiceless") p.glottis = Glottis::voiceless;
+            else if (g == "silent") p.glottis = Glottis::silent;
+            else throw InputError(file, lineOf(node), "glottis must be \"voiced\", \"voiceless\" or \"silent\"");
+        } else if (k == "source") p.source = node.value_or(std::string());
+        else throw InputError(file, lineOf(node), "unknown key '" + k + "'");
+    }
+    return p;
+}
+
+void readTiming(const toml::table& t, const std::string& file, CommandTiming& c) {
+    for (const auto& [key, node] : t) {
+        const std::string k(key.str());
+        if (k == "transition_ms") c.transition_s = 1e-3 * number(node, file, k, 1, 1000);
+        else if (k == "lead_ms") c.lead_s = 1e-3 * number(node, file, k, -200, 200);
+        else if (k == "voicing_ramp_ms") c.voicing_ramp_s = 1e-3 * number(node, file, k, 1, 100);
+        else throw InputError(file, lineOf(node), "unknown key '" + k + "' in [timing]");
+    }
+}
+
+}  // namespace
+
+void CommandTiming::validate() const {
+    if (!(transition_s > 0) || !std::isfinite(lead_s) || !(voicing_ramp_s > 0))
+        throw std::invalid_argument("command timing: transition and voicing ramp must be > 0 s");
+}
+
+const PhonemeTarget& TargetTable::at(const std::string& phoneme) const {
+    const auto it = phonemes.find(phoneme);
+    if (it == phonemes.end()) throw std::out_of_range("no target for phoneme '" + phoneme + "' in " + file);
+    return it->second;
+}
+
+TargetTable parseTargetTable(const std::string& text, const std::string& name) {
+    TargetTable table;
+    table.file = name;
+    toml::table doc;
+    try {
+        doc = toml::parse(text, name);
+    } catch (const toml::parse_error& e) {
+        throw InputError(name, static_cast<int>(e.source().begin.line), std::string(e.description()));
+    }
+    std::set<std::string> muscles;
+    for (const auto& [key, node] : doc) {
+        const std::string k(key.str());
+        const toml::table* t = node.as_table();
+        if (!t) throw InputError(name, lineOf(node), "'" + k + "' must be a table");
+        if (k == "timing") { readTiming(*t, name, table.timing); continue; }
+        if (k != "phoneme") throw InputError(name, lineOf(node), "unknown table [" + k + "] (expected [timing] or [phoneme.X])");
+        for (const auto& [pk, pn] : *t) {
+            const std::string ph = canonicalPhoneme(std::string(pk.str()));
+            if (ph.empty()) throw InputError(name, lineOf(pn), "unknown phoneme '" + std::string(pk.str()) + "'");
+            const toml::table* pt = pn.as_table();
+            if (!pt) throw InputError(name, lineOf(pn), "[phoneme." + ph + "] must be a table");
+            if (table.phonemes.count(ph)) throw InputError(name, lineOf(pn), "phoneme '" + ph + "' given twice");
+            table.phonemes[ph] = readPhoneme(*pt, name);
+            for (const auto& [m, v] : table.phonemes[ph].lambda_offset_m) muscles.insert(m);
+        }
+    }
+    if (!table.phonemes.count("_")) throw InputError(name, 0, "the table needs a target for silence, [phoneme._]");
+    table.muscles.assign(muscles.begin(), muscles.end());
+    return table;
+}
+
+TargetTable readTargetTable(const std::string& path) { return parseTargetTable(readTextFile(path), path); }
+
+std::string defaultTargetTablePath() { return GLOSSA_SCORES_DATA_DIR "/targets.toml"; }
+
+}  // namespace glossa::scores

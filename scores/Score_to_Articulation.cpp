@@ -1,0 +1,129 @@
+#include "glossa/scores/Score_to_Articulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace glossa::scores {
+
+namespace {
+
+// Breakpoints of a vector-valued ramp sequence (λ or lips): `rampTo` starts a ramp at t from the
+// value the previous ramps give there, cutting an unfinished ramp short.
+struct Ramps {
+    std::vector<double> t;
+    std::vector<std::vector<double>> v;
+
+    std::vector<double> at(double time) const {
+        if (time <= t.front()) return v.front();
+        if (time >= t.back()) return v.back();
+        const size_t i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()) - 1;
+        const double w = (time - t[i]) / (t[i + 1] - t[i]);
+        std::vector<double> out(v[i].size());
+        for (size_t k = 0; k < out.size(); ++k) out[k] = (1 - w) * v[i][k] + w * v[i + 1][k];
+        return out;
+    }
+    void rampTo(double start, double duration, const std::vector<double>& target) {
+        const std::vector<double> from = at(start);
+        while (!t.empty() && t.back() >= start - 1e-12) { t.pop_back(); v.pop_back(); }
+        t.push_back(start); v.push_back(from);
+        t.push_back(start + duration); v.push_back(target);
+    }
+};
+
+std::vector<double> lambdaTarget(const PhonemeTarget& p, const std::vector<std::string>& muscles) {
+    std::vector<double> out;
+    for (const auto& m : muscles) {
+        const auto it = p.lambda_offset_m.find(m);
+        out.push_back(it == p.lambda_offset_m.end() ? 0.0 : it->second);
+    }
+    return out;
+}
+
+std::vector<double> lipTarget(const PhonemeTarget& p) { return {p.lip_height_m, p.lip_width_m, p.lip_length_m}; }
+
+// Voicing and aspiration: a level per segment, ramps centred on the boundaries; a voiceless
+// stop's release (its end) is followed by aspiration and a delayed voice onset.
+std::vector<GlottalPoint> glottalPlan(const std::vector<Segment>& segs, const TargetTable& table, double scale) {
+    const double ramp = table.timing.voicing_ramp_s * scale;
+    std::vector<GlottalPoint> g;
+    auto add = [&](double t, double voicing, double aspiration) {
+        if (!g.empty() && t <= g.back().time_s + 1e-9) t = g.back().time_s + 1e-6;
+        g.push_back({t, voicing, aspiration});
+    };
+    auto voiced = [&](const Segment& s) { return table.at(s.phoneme).glottis == Glottis::voiced ? 1.0 : 0.0; };
+    add(segs.front().start_s, voiced(segs.front()), 0);
+    for (size_t i = 0; i + 1 < segs.size(); ++i) {
+        const PhonemeTarget& p = table.at(segs[i].phoneme);
+        const double b = segs[i].end_s, from = voiced(segs[i]), to = voiced(segs[i + 1]);
+        const double vot = (p.stop && p.glottis == Glottis::voiceless) ? p.aspiration_s * scale : 0;
+        if (vot > 0) {
+            add(b, from, 0);
+            add(b + 0.005 * scale, from, 1);
+            add(b + vot, from, 1);
+            add(b + vot + 0.5 * ramp, to, 0);
+        } else if (from != to) {
+            add(b - 0.5 * ramp, from, 0);
+            add(b + 0.5 * ramp, to, 0);
+        }
+    }
+    add(segs.back().end_s, voiced(segs.back()), 0);
+    return g;
+}
+
+}  // namespace
+
+void ArticulationSettings::validate() const {
+    if (!(rate > 0 && rate <= 10)) throw std::invalid_argument("the rate must be in (0, 10]");
+    if (!(default_f0_start_hz > 20 && default_f0_end_hz > 20)) throw std::invalid_argument("default F0 must exceed 20 Hz");
+}
+
+LipPoint Articulation::lipsAt(double t) const {
+    if (t <= lips.front().time_s) return lips.front();
+    if (t >= lips.back().time_s) return lips.back();
+    size_t i = 0;
+    while (lips[i + 1].time_s < t) ++i;
+    const double w = (t - lips[i].time_s) / (lips[i + 1].time_s - lips[i].time_s);
+    const LipPoint &a = lips[i], &b = lips[i + 1];
+    return {t, a.height_m + w * (b.height_m - a.height_m), a.width_m + w * (b.width_m - a.width_m),
+            a.length_m + w * (b.length_m - a.length_m)};
+}
+
+Articulation scoreToArticulation(const Score& score, const TargetTable& table, const ArticulationSettings& settings) {
+    settings.validate();
+    table.timing.validate();
+    if (score.segments.empty()) throw std::invalid_argument("the score has no segments");
+    const double scale = 1.0 / settings.rate, t0 = score.segments.front().start_s;
+    auto when = [&](double t) { return (t - t0) * scale; };  // outputs count from the first boundary
+    Articulation a;
+    for (Segment s : score.segments) {
+        table.at(s.phoneme);  // throws for a phoneme without a target
+        s.start_s = when(s.start_s);
+        s.end_s = when(s.end_s);
+        a.segments.push_back(s);
+    }
+    a.start_s = a.segments.front().start_s;
+    a.end_s = a.segments.back().end_s;
+    // 1. λ and lip ramps, from rest.
+    a.lambda.muscles = table.muscles;
+    const PhonemeTarget& rest = table.at("_");
+    Ramps lam{{a.start_s}, {std::vector<double>(table.muscles.size(), 0.0)}};
+    Ramps lip{{a.start_s}, {lipTarget(rest)}};
+    const double lead = table.timing.lead_s * scale, transition = table.timing.transition_s * scale;
+    for (const Segment& s : a.segments) {
+        const PhonemeTarget& p = table.at(s.phoneme);
+        const double t = std::max(a.start_s, s.start_s - lead);
+        lam.rampTo(t, transition, lambdaTarget(p, table.muscles));
+        lip.rampTo(t, transition, lipTarget(p));
+    }
+    a.lambda.time_s = lam.t;
+    a.lambda.offset_m = lam.v;
+    for (size_t i = 0; i < lip.t.size(); ++i) a.lips.push_back({lip.t[i], lip.v[i][0], lip.v[i][1], lip.v[i][2]});
+    // 2. Glottis and pitch.
+    a.glottis = glottalPlan(a.segments, table, scale);
+    for (const PitchPoint& p : score.pitch) a.pitch.push_back({when(p.time_s), p.f0_hz});
+    if (a.pitch.empty()) a.pitch = {{a.start_s, settings.default_f0_start_hz}, {a.end_s, settings.default_f0_end_hz}};
+    return a;
+}
+
+}  // namespace glossa::scores

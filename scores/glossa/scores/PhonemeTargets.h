@@ -1,0 +1,48 @@
+// PhonemeTargets: what each phoneme asks of the articulators — a λ target per tongue muscle
+// (offset from rest, m; negative = activation; Perrier et al. 2003), a lip-tube target (Maeda's
+// lip opening and protrusion) and a glottal setting — plus the command timing. Read from a
+// documented TOML file (scores/data/targets.toml is glossa's table).
+// /k/ and /g/ have virtual targets: λ values that would put the dorsum beyond the palate, so the
+// contact with the wall shapes the closure (Perrier et al. 2003, §2.4).
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+namespace glossa::scores {
+
+enum class Glottis { voiced, voiceless, silent };
+
+struct PhonemeTarget {
+    std::map<std::string, double> lambda_offset_m;  // muscles not named stay at rest (0)
+    double lip_height_m = 0.010, lip_width_m = 0.045, lip_length_m = 0.010;
+    Glottis glottis = Glottis::voiced;
+    bool stop = false;           // a stop: the score's segment holds the closure and its release
+    double aspiration_s = 0;     // stops: voice onset delay after the segment's end (aspiration)
+    std::string source;          // where the numbers come from
+};
+
+struct CommandTiming {
+    double transition_s = 0.06;  // λ moves from one target to the next in this time (constant rate)
+    double lead_s = 0.04;        // a command switches this long before its segment starts
+    double voicing_ramp_s = 0.02;  // voicing rises/falls over this time around boundaries
+    void validate() const;       // throws std::invalid_argument
+};
+
+struct TargetTable {
+    std::string file;
+    CommandTiming timing;
+    std::map<std::string, PhonemeTarget> phonemes;  // X-SAMPA name → target
+    std::vector<std::string> muscles;               // every muscle named anywhere, sorted
+    const PhonemeTarget& at(const std::string& phoneme) const;  // throws std::out_of_range
+};
+
+// Reads a target table; every problem is an InputError at FILE:LINE. Phoneme names may be IPA or
+// X-SAMPA; `_` (silence) must be present.
+TargetTable readTargetTable(const std::string& path);
+TargetTable parseTargetTable(const std::string& text, const std::string& name);
+
+// glossa's own table (scores/data/targets.toml).
+std::string defaultTargetTablePath();
+
+}  // namespace glossa::scores

@@ -1,0 +1,51 @@
+// Score_to_Articulation: a phoneme score → the articulators' commands (Perrier et al. 2003):
+//   λ: each segment's target takes over `lead` before the segment starts, and every muscle's λ
+//      moves from where it is to the new target at a constant rate, arriving `transition` later
+//      (a switch that comes before the ramp's end starts the next ramp from where λ then is);
+//   lips: the lip tube's opening and length follow the same ramps (the lips are kinematic);
+//   glottis: voicing 1 in voiced segments, 0 otherwise, ramped over `voicing_ramp` centred on
+//      the boundaries; after a voiceless stop, aspiration for its `aspiration` time and voicing
+//      only after it; F0 from the score's pitch points (linear between, held outside), or the
+//      default declining contour.
+// Times count from the score's first boundary (which becomes 0 s).
+// `rate` R makes the utterance R times faster by dividing every time — segment boundaries,
+// lead, transitions, ramps, aspiration, pitch points — by R; the targets never change, so any
+// reduction comes from the tongue's dynamics (issue 5; Perrier et al. 2003 §3.2).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "glossa/MotorCommands.h"
+#include "glossa/scores/PhonemeTargets.h"
+#include "glossa/scores/Score.h"
+
+namespace glossa::scores {
+
+struct LipPoint {
+    double time_s = 0, height_m = 0, width_m = 0, length_m = 0;
+};
+
+struct GlottalPoint {
+    double time_s = 0, voicing = 0, aspiration = 0;  // 0..1
+};
+
+struct Articulation {
+    double start_s = 0, end_s = 0;
+    std::vector<Segment> segments;         // as rendered (times after the rate)
+    MotorCommands lambda;                  // every muscle of the table
+    std::vector<LipPoint> lips;            // piecewise-linear, held outside
+    std::vector<GlottalPoint> glottis;     // piecewise-linear, held outside
+    std::vector<PitchPoint> pitch;         // piecewise-linear, held outside; never empty
+    LipPoint lipsAt(double t) const;
+};
+
+struct ArticulationSettings {
+    double rate = 1;                       // > 0; 2 = twice as fast
+    double default_f0_start_hz = 100, default_f0_end_hz = 85;
+    void validate() const;                 // throws std::invalid_argument
+};
+
+// Throws std::invalid_argument when a segment's phoneme has no target in the table.
+Articulation scoreToArticulation(const Score& score, const TargetTable& table, const ArticulationSettings& settings);
+
+}  // namespace glossa::scores

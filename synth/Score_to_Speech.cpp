@@ -1,0 +1,88 @@
+#include "glossa/synth/Score_to_Speech.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+#include "glossa/synth/VocalTract.h"
+
+namespace glossa::synth {
+
+void SpeechSettings::validate() const {
+    articulation.validate();
+    simulation.validate();
+    render.validate();
+}
+
+acoustics::SourceControls sourceControls(const scores::Articulation& a) {
+    std::set<double> times;
+    for (const auto& g : a.glottis) times.insert(g.time_s);
+    for (const auto& p : a.pitch) times.insert(p.time_s);
+    auto interp = [](const auto& pts, double t, auto value) {
+        if (t <= pts.front().time_s) return value(pts.front());
+        if (t >= pts.back().time_s) return value(pts.back());
+        size_t i = 0;
+        while (pts[i + 1].time_s < t) ++i;
+        const double w = (t - pts[i].time_s) / (pts[i + 1].time_s - pts[i].time_s);
+        return (1 - w) * value(pts[i]) + w * value(pts[i + 1]);
+    };
+    acoustics::SourceControls c;
+    for (double t : times) {
+        c.time_s.push_back(t);
+        c.f0_hz.push_back(interp(a.pitch, t, [](const scores::PitchPoint& p) { return p.f0_hz; }));
+        c.voicing.push_back(interp(a.glottis, t, [](const scores::GlottalPoint& g) { return g.voicing; }));
+        c.aspiration.push_back(interp(a.glottis, t, [](const scores::GlottalPoint& g) { return g.aspiration; }));
+    }
+    return c;
+}
+
+Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targets, const biomech::TongueModel& model,
+                     const SpeechSettings& settings, const std::function<void(const char*, double)>& progress) {
+    settings.validate();
+    auto report = [&](const char* stage, double f) { if (progress) progress(stage, f); };
+    Speech sp;
+    auto clock = std::chrono::steady_clock::now();
+    auto lap = [&clock]() {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - clock).count();
+        clock = now;
+        return s;
+    };
+    // 1. Score → articulation.
+    sp.articulation = scores::scoreToArticulation(score, targets, settings.articulation);
+    const scores::Articulation& a = sp.articulation;
+    // 2. λ commands → tongue motion.
+    biomech::TongueSimulation sim(model, settings.simulation);
+    for (const auto& m : a.lambda.muscles)
+        if (sim.forces().muscleIndex(m) < 0)
+            throw std::invalid_argument("the target table names muscle '" + m + "', which the tongue model lacks");
+    sp.frames = sim.run(a.lambda, a.start_s, a.end_s, [&](double f) { report("tongue", f); });
+    sp.tongue_stats = sim.stats();
+    sp.tongue_s = lap();
+    // 3. Frames → area functions.
+    const VocalTract tract(model);
+    for (size_t k = 0; k < sp.frames.size(); ++k) {
+        const auto& f = sp.frames[k];
+        const scores::LipPoint lp = a.lipsAt(f.time_s);
+        const acoustics::LipTube lips{lp.length_m, lp.height_m, lp.width_m};
+        sp.areas.time_s.push_back(f.time_s);
+        sp.areas.frames.push_back(acoustics::midSagittalToAreaFunction(tract.grid(), tract.outline(f.x), lips));
+        report("areas", double(k + 1) / sp.frames.size());
+    }
+    sp.areas_s = lap();
+    // 4. Sound.
+    sp.sound = acoustics::renderSound(sp.areas, sourceControls(a), a.start_s, a.end_s, settings.render);
+    report("sound", 1);
+    sp.sound_s = lap();
+    // 5. Exact formants per frame.
+    if (settings.formants)
+        for (size_t k = 0; k < sp.areas.frames.size(); ++k) {
+            sp.formants.push_back(acoustics::areaFunctionFormants(sp.areas.frames[k], settings.render.acoustics,
+                                                                  settings.formant_search));
+            report("formants", double(k + 1) / sp.areas.frames.size());
+        }
+    sp.formants_s = lap();
+    return sp;
+}
+
+}  // namespace glossa::synth

@@ -1,0 +1,103 @@
+#include "glossa/synth/VocalTract.h"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "glossa/biomech/TongueSurface.h"
+
+namespace glossa::synth {
+
+namespace {
+
+acoustics::Point2 pt(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
+const biomech::Wall& named(const std::vector<biomech::Wall>& walls, const std::string& name) {
+    for (const auto& w : walls)
+        if (w.name == name) return w;
+    throw std::invalid_argument("the tongue model has no outline or wall named '" + name + "'");
+}
+
+// The tongue's boundary nodes below its root node (most posterior): the root's other boundary
+// neighbour, and on while each next node is at least 1 mm lower (the face towards the pharynx).
+std::vector<int> posteriorBase(const biomech::Mesh& mesh, const biomech::TongueSurface& s) {
+    std::map<int, std::vector<int>> next;
+    std::map<std::pair<int, int>, int> count;
+    for (const auto& q : mesh.quads)
+        for (int k = 0; k < 4; ++k) ++count[std::minmax(q[k], q[(k + 1) % 4])];
+    for (const auto& [e, n] : count)
+        if (n == 1) { next[e.first].push_back(e.second); next[e.second].push_back(e.first); }
+    std::vector<int> down{s.contour[0]};
+    int prev = s.contour[1];
+    for (;;) {
+        const auto& nb = next[down.back()];
+        const int cand = nb[0] == prev ? nb[1] : nb[0];
+        if (mesh.nodes_m[cand].y() > mesh.nodes_m[down.back()].y() - 0.001) break;
+        prev = down.back();
+        down.push_back(cand);
+    }
+    return {down.rbegin(), down.rend() - 1};  // lowest first, without the root
+}
+
+// Centripetal Catmull–Rom through p (Yuksel et al. 2011: no cusps or self-intersections).
+acoustics::Polyline catmullRom(const std::vector<Eigen::Vector2d>& p, int per_edge) {
+    acoustics::Polyline out;
+    const int n = static_cast<int>(p.size());
+    for (int i = 0; i + 1 < n; ++i) {
+        const Eigen::Vector2d P0 = i > 0 ? p[i - 1] : 2 * p[i] - p[i + 1];
+        const Eigen::Vector2d P3 = i + 2 < n ? p[i + 2] : 2 * p[i + 1] - p[i];
+        const Eigen::Vector2d &P1 = p[i], &P2 = p[i + 1];
+        const double t1 = std::sqrt((P1 - P0).norm()), t2 = t1 + std::sqrt((P2 - P1).norm()),
+                     t3 = t2 + std::sqrt((P3 - P2).norm());
+        for (int k = 0; k < per_edge; ++k) {
+            const double t = t1 + (t2 - t1) * k / per_edge;
+            const Eigen::Vector2d A1 = ((t1 - t) * P0 + t * P1) / t1, A2 = ((t2 - t) * P1 + (t - t1) * P2) / (t2 - t1),
+                                  A3 = ((t3 - t) * P2 + (t - t2) * P3) / (t3 - t2);
+            const Eigen::Vector2d B1 = ((t2 - t) * A1 + t * A2) / t2, B2 = ((t3 - t) * A2 + (t - t1) * A3) / (t3 - t1);
+            out.push_back(pt(((t2 - t) * B1 + (t - t1) * B2) / (t2 - t1)));
+        }
+    }
+    out.push_back(pt(p.back()));
+    return out;
+}
+
+}  // namespace
+
+VocalTract::VocalTract(const biomech::TongueModel& model) {
+    if (model.grid.size() < 2) throw std::invalid_argument("the tongue model has no area-function grid");
+    for (const auto& g : model.grid) grid_.lines.push_back({pt(g.inner_m), pt(g.outer_m), g.alpha, g.beta});
+    grid_.area_scale = model.grid_area_scale;
+    grid_.larynx_length_m = model.larynx_law.length_m;
+    grid_.larynx_alpha = model.larynx_law.alpha;
+    grid_.larynx_beta = model.larynx_law.beta;
+    const auto& larynx = named(model.outlines, "larynx").points_m;
+    const auto& lp = named(model.outlines, "anterior_laryngopharynx").points_m;  // top → larynx front
+    const auto& wall = named(model.walls, "incisor_palate_velum_pharynx").points_m;  // incisor → pharynx
+    const auto& floor = named(model.walls, "lower_incisor_floor").points_m;  // floor → lower incisor tip
+    glottis_inner_ = pt(larynx.front());
+    glottis_outer_ = pt(larynx.back());
+    for (auto it = lp.rbegin(); it != lp.rend(); ++it) below_tongue_.push_back(pt(*it));
+    beyond_tip_ = {pt(floor.back())};
+    outer_ = {pt(larynx.back())};
+    for (auto it = wall.rbegin(); it != wall.rend(); ++it) outer_.push_back(pt(*it));
+    const biomech::TongueSurface s = biomech::findTongueSurface(model.mesh);
+    tongue_ = posteriorBase(model.mesh, s);
+    tongue_.insert(tongue_.end(), s.contour.begin(), s.contour.end());
+}
+
+acoustics::MidSagittalOutline VocalTract::outline(const std::vector<Eigen::Vector2d>& x) const {
+    acoustics::MidSagittalOutline o;
+    o.glottis_inner = glottis_inner_;
+    o.glottis_outer = glottis_outer_;
+    o.outer = outer_;
+    o.inner = below_tongue_;
+    std::vector<Eigen::Vector2d> surface;
+    for (int n : tongue_) surface.push_back(x[n]);
+    const acoustics::Polyline t = catmullRom(surface, 4);
+    o.inner.insert(o.inner.end(), t.begin(), t.end());
+    if (beyond_tip_.front().x_m > surface.back().x()) o.inner.push_back(beyond_tip_.front());
+    return o;
+}
+
+}  // namespace glossa::synth

@@ -1,0 +1,130 @@
+// glossa render SCORE [-o OUT.wav] [--formants F.csv] [--areas A.csv] [--motion M.csv]
+//                     [--textgrid T.TextGrid] [--rate R] [--fs HZ]
+// The main job: a phoneme score → λ commands → FEM tongue → area functions → sound (Score_to_Speech).
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <unistd.h>
+
+#include "Commands.h"
+#include "TongueFrames_csv.h"
+#include "glossa/AtomicFile.h"
+#include "glossa/InputError.h"
+#include "glossa/acoustics/AreaFunction_io.h"
+#include "glossa/acoustics/FormantTrack_io.h"
+#include "glossa/acoustics/Waveform_io.h"
+#include "glossa/scores/Score.h"
+#include "glossa/synth/Score_to_Speech.h"
+
+namespace glossa::tools {
+
+namespace {
+
+struct RenderOptions {
+    std::string score, wav = "out.wav", formants, areas, motion, textgrid, contours;
+    std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
+    double rate = 1, fs_hz = 44100, frame_s = 0.005;
+    uint64_t seed = 1;
+    bool float_wav = false, no_noise = false, stats = false;
+    double full_scale_pa = 0;
+};
+
+// Mean square of the sound within ±12.5 ms of t, dB re (20 µPa)²; −∞ when silent.
+double intensityDb(const acoustics::Waveform& w, double t) {
+    const long c = std::lround(t * w.sample_rate_hz), h = std::lround(0.0125 * w.sample_rate_hz);
+    double sum = 0;
+    long n = 0;
+    for (long i = std::max(0L, c - h); i < std::min<long>(static_cast<long>(w.samples.size()), c + h); ++i, ++n)
+        sum += w.samples[i] * w.samples[i];
+    return (n == 0 || sum == 0) ? -std::numeric_limits<double>::infinity() : 10 * std::log10(sum / n / 4e-10);
+}
+
+// The exact formants of each frame as a track (`glossa formants`'s columns); a closed tract
+// (an area below the occlusion threshold) has no formants in that frame.
+acoustics::FormantTrack formantTrack(const synth::Speech& sp, const synth::SpeechSettings& s) {
+    acoustics::FormantTrack tr;
+    tr.max_formants = s.formant_search.max_formants;
+    tr.xmin_s = 0;
+    tr.xmax_s = sp.sound.duration_s();
+    tr.dx_s = s.simulation.frame_s;
+    tr.x1_s = sp.areas.time_s.front();
+    for (size_t k = 0; k < sp.areas.frames.size(); ++k) {
+        acoustics::FormantFrame f;
+        f.time_s = sp.areas.time_s[k];
+        f.intensity_db = intensityDb(sp.sound, f.time_s);
+        const auto& a = sp.areas.frames[k].area_m2;
+        if (*std::min_element(a.begin(), a.end()) >= s.render.noise.occlusion_area_m2) f.formants = sp.formants[k];
+        tr.frames.push_back(f);
+    }
+    return tr;
+}
+
+}  // namespace
+
+Runner addRenderCommand(CLI::App& app) {
+    auto opt = std::make_shared<RenderOptions>();
+    CLI::App* sub = app.add_subcommand("render", "Render a phoneme score to speech through the biomechanical tongue");
+    sub->add_option("SCORE", opt->score, "score: lines 'START_S END_S PHONEME', 'f0 TIME_S HZ', '#' comments; or a Praat TextGrid")->required();
+    sub->add_option("-o,--output", opt->wav, "WAV file")->capture_default_str();
+    sub->add_option("--formants", opt->formants, "per-frame exact formants of the area function (CSV, the columns of 'glossa formants')");
+    sub->add_option("--areas", opt->areas, "the area-function sequence (time_s,length_cm,area_cm2; 'glossa tube' reads it)");
+    sub->add_option("--motion", opt->motion, "tongue landmarks (the MOTION file of 'glossa simulate')");
+    sub->add_option("--contours", opt->contours, "tongue surface contours (time_s,point,x_mm,y_mm)");
+    sub->add_option("--textgrid", opt->textgrid, "the segments as rendered (after --rate), a Praat TextGrid");
+    sub->add_option("--rate", opt->rate, "speaking rate: R times faster (timing only; targets unchanged)")->capture_default_str()->check(CLI::Range(0.1, 10.0));
+    sub->add_option("--fs", opt->fs_hz, "output sample rate, Hz")->capture_default_str()->check(CLI::Range(8000.0, 192000.0));
+    sub->add_option("--frame", opt->frame_s, "tongue and area-function frame period, s")->capture_default_str()->check(CLI::Range(0.001, 0.02));
+    sub->add_option("--seed", opt->seed, "noise seed (renders are bit-identical for a seed)")->capture_default_str();
+    sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
+    sub->add_option("--targets", opt->targets, "phoneme target table (TOML)")->capture_default_str();
+    sub->add_option("--full-scale-pa", opt->full_scale_pa, "calibrated WAV: this pressure (Pa at 1 m) is full scale (default: peak −1 dBFS)");
+    sub->add_flag("--float", opt->float_wav, "32-bit float WAV");
+    sub->add_flag("--no-noise", opt->no_noise, "no frication, bursts or aspiration");
+    sub->add_flag("--stats", opt->stats, "print compute times per stage and the tongue solver's counts on stderr");
+    sub->footer("Times in every output count from the score's first boundary. Exit 2 on a bad score (FILE:LINE: problem),\n"
+                "3 if the simulation fails (time and place named); nothing is written then.");
+    return [opt]() {
+        // 1. Inputs: score, targets, model (any problem is a FILE:LINE error, exit 2).
+        const scores::Score score = scores::readScore(opt->score);
+        const scores::TargetTable targets = scores::readTargetTable(opt->targets);
+        for (const auto& seg : score.segments)
+            if (!targets.phonemes.count(seg.phoneme))
+                throw InputError(opt->score, seg.line, "no target for phoneme '" + seg.phoneme + "' in " + opt->targets);
+        const biomech::TongueModel model = biomech::readTongueModel(opt->model);
+        // 2. Settings.
+        synth::SpeechSettings s;
+        s.articulation.rate = opt->rate;
+        s.simulation.frame_s = opt->frame_s;
+        s.render.sample_rate_hz = opt->fs_hz;
+        s.render.noise.seed = opt->seed;
+        if (opt->no_noise) { s.render.noise.frication = s.render.noise.bursts = false; s.render.voice.aspiration_flow_m3_s = 0; }
+        s.formants = !opt->formants.empty();
+        // 3. Run, with progress on a terminal.
+        const bool tty = ::isatty(2);
+        const synth::Speech sp = synth::scoreToSpeech(score, targets, model, s, [&](const char* stage, double f) {
+            if (tty) std::fprintf(stderr, "\rrender: %-8s %3.0f %%", stage, 100 * f);
+        });
+        if (tty) std::fprintf(stderr, "\n");
+        if (opt->stats) {
+            const auto& st = sp.tongue_stats;
+            std::fprintf(stderr, "render: %.3f s of audio; compute tongue %.3f s (%d steps, %d rejected, %d Newton iterations, "
+                         "%d factorisations), areas %.3f s, sound %.3f s, formants %.3f s\n", sp.sound.duration_s(), sp.tongue_s,
+                         st.steps, st.rejected, st.newton_iterations, st.factorizations, sp.areas_s, sp.sound_s, sp.formants_s);
+        }
+        // 4. Outputs, each written atomically.
+        acoustics::WavScaling scaling;
+        scaling.full_scale_pa = opt->full_scale_pa;
+        acoustics::writeWav(opt->wav, sp.sound, scaling, opt->float_wav ? acoustics::SampleFormat::float32 : acoustics::SampleFormat::pcm16);
+        if (!opt->formants.empty()) writeTextFileAtomically(opt->formants, acoustics::formatFormantTrackCsv(formantTrack(sp, s)));
+        if (!opt->areas.empty()) writeTextFileAtomically(opt->areas, acoustics::formatAreaFunctionSequence(sp.areas));
+        const biomech::TongueSurface surf = biomech::findTongueSurface(model.mesh);
+        if (!opt->motion.empty()) writeTextFileAtomically(opt->motion, motionCsv(sp.frames, surf, model.mesh));
+        if (!opt->contours.empty()) writeTextFileAtomically(opt->contours, contoursCsv(sp.frames, surf));
+        if (!opt->textgrid.empty())
+            writeTextFileAtomically(opt->textgrid, scores::formatTextGrid(sp.articulation.segments, 0, sp.articulation.end_s));
+        return static_cast<int>(kOk);
+    };
+}
+
+}  // namespace glossa::tools
