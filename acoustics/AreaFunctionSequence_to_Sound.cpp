@@ -52,7 +52,7 @@ constexpr double kPi = std::numbers::pi;
 
 // Turbulence noise is not white: its source spectrum is broad, peaking at a few kHz and falling
 // above (Stevens 1998, ch. 3). Two cascaded one-pole low-passes at `corner_hz` (−12 dB/oct, so
-// −6 dB/oct after the radiation's +6) keep burst and frication energy in the speech band,
+// −6 dB/oct after the radiation's +6) keep burst, frication and aspiration energy in the speech band,
 // where the front cavity then shapes it. Unit r.m.s. for unit white input.
 class NoiseColour {
 public:
@@ -82,6 +82,7 @@ public:
           jitter_rng_(s.noise.seed), asp_rng_(s.noise.seed + 1), fric_rng_(s.noise.seed + 2),
           burst_rng_(s.noise.seed + 3),
           fric_colour_(s.noise.noise_corner_hz, tract_.sampleRate_hz()),
+          asp_colour_(s.noise.noise_corner_hz, tract_.sampleRate_hz()),
           burst_colour_(s.noise.noise_corner_hz, tract_.sampleRate_hz()) {
         frames_.resize(seq.frames.size(), std::vector<double>(n_));
         for (size_t f = 0; f < seq.frames.size(); ++f) resampleUniform(seq.frames[f], n_, frames_[f].data());
@@ -157,7 +158,12 @@ private:
         const double noise_amp = v.aspiration_flow_m3_s * aspiration_ +
                                  v.breathiness * v.aspiration_flow_m3_s * (voiced / std::max(v.peak_flow_m3_s, 1e-12));
         (void)t;
-        return noise_amp > 0 ? voiced + noise_amp * asp_rng_.gaussian() : voiced;
+        // The glottis and the narrowest supraglottal section are two orifices in series under
+        // one lung pressure: the flow scales by A_c/√(A_c² + A_g²) (Stevens 1998, ch. 2), so
+        // voicing and aspiration fade as the tract closes instead of pumping a closed cavity.
+        const double Ac = min_area_, Ag = v.glottal_area_m2;
+        const double series = Ag > 0 ? Ac / std::sqrt(Ac * Ac + Ag * Ag) : 1.0;
+        return series * (noise_amp > 0 ? voiced + noise_amp * asp_colour_.process(asp_rng_.gaussian()) : voiced);
     }
 
     void addNoise(double t, double /*T*/) {
@@ -186,7 +192,7 @@ private:
     LFPulse pulse_;
     GlottalPhase phase_;
     Noise jitter_rng_, asp_rng_, fric_rng_, burst_rng_;
-    NoiseColour fric_colour_, burst_colour_;
+    NoiseColour fric_colour_, asp_colour_, burst_colour_;
     std::vector<std::vector<double>> frames_;
     std::vector<double> shape_;
     int constriction_ = 1, burst_junction_ = 1;

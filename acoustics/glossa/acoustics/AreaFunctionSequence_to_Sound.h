@@ -35,8 +35,13 @@ struct VoiceSettings {
     double peak_flow_m3_s = 3.0e-4;        // peak glottal flow at voicing 1 (300 cm³/s)
     double jitter = 0.005;                 // s.d. of the relative period perturbation
     double shimmer = 0.03;                 // s.d. of the relative pulse-amplitude perturbation
-    double aspiration_flow_m3_s = 6e-5;    // r.m.s. aspiration noise flow at aspiration 1
+    // r.m.s. aspiration noise flow at aspiration 1 (coloured like the other noise sources): 4 cm³/s
+    // puts a /k/'s aspiration ≈ 10 dB below the following vowel (docs/pipeline.md).
+    double aspiration_flow_m3_s = 4e-6;
     double breathiness = 0.03;             // aspiration during voicing, × flow/peak_flow
+    // Peak glottal area (0.15 cm²; Stevens 1998): the source flow is limited by a narrower
+    // supraglottal constriction in series with it (0: no limitation).
+    double glottal_area_m2 = 1.5e-5;
     bool impulse = false;                  // one flow impulse at the start instead (impulse response)
 };
 
