@@ -73,7 +73,7 @@ AreaFunction midSagittalToAreaFunction(const SagittalGrid& grid, const MidSagitt
         const double sine = (d > 0 && m > 0) ? std::abs(cx * my - cy * mx) / (d * m) : 1.0;
         cuts[k].width_m = d * std::max(sine, 0.5);  // a cut never counts less than half its length
         const double w_cm = cuts[k].width_m * 100;
-        cuts[k].area_m2 = from_glottis <= grid.larynx_length_m
+        cuts[k].area_m2 = grid.larynx_length_m > 0 && from_glottis <= grid.larynx_length_m
                               ? grid.larynx_alpha * std::pow(w_cm, grid.larynx_beta) * 1e-4
                               : grid.area_scale * law[k]->alpha * std::pow(w_cm, law[k]->beta) * 1e-4;
     }

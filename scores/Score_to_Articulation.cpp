@@ -42,10 +42,13 @@ std::vector<double> lambdaTarget(const PhonemeTarget& p, const std::vector<std::
 
 std::vector<double> lipTarget(const PhonemeTarget& p) { return {p.lip_height_m, p.lip_width_m, p.lip_length_m}; }
 
-// Voicing and aspiration: a level per segment, ramps centred on the boundaries; a voiceless
-// stop's release (its end) is followed by aspiration and a delayed voice onset.
+// Voicing and aspiration: a level per segment, ramps centred on the boundaries. A voiceless
+// stop opens the glottis from its middle on (the abduction peaks near the release; Löfqvist
+// 1980): aspiration noise is silent while the tract is closed (the source is in series with the
+// occlusion) and sounds from the release, wherever the tongue makes it, until `aspiration`
+// after the segment's end, when the voice returns.
 std::vector<GlottalPoint> glottalPlan(const std::vector<Segment>& segs, const TargetTable& table, double scale) {
-    const double ramp = table.timing.voicing_ramp_s * scale;
+    const double ramp = table.timing.voicing_ramp_s * scale, edge = 0.005 * scale;
     std::vector<GlottalPoint> g;
     auto add = [&](double t, double voicing, double aspiration) {
         if (!g.empty() && t <= g.back().time_s + 1e-9) t = g.back().time_s + 1e-6;
@@ -53,15 +56,24 @@ std::vector<GlottalPoint> glottalPlan(const std::vector<Segment>& segs, const Ta
     };
     auto voiced = [&](const Segment& s) { return table.at(s.phoneme).glottis == Glottis::voiced ? 1.0 : 0.0; };
     add(segs.front().start_s, voiced(segs.front()), 0);
-    for (size_t i = 0; i + 1 < segs.size(); ++i) {
+    for (size_t i = 0; i < segs.size(); ++i) {
         const PhonemeTarget& p = table.at(segs[i].phoneme);
-        const double b = segs[i].end_s, from = voiced(segs[i]), to = voiced(segs[i + 1]);
-        const double vot = (p.stop && p.glottis == Glottis::voiceless) ? p.aspiration_s * scale : 0;
-        if (vot > 0) {
-            add(b, from, 0);
-            add(b + 0.005 * scale, from, 1);
+        const double from = voiced(segs[i]), b = segs[i].end_s;
+        const bool aspirated = p.stop && p.glottis == Glottis::voiceless;
+        if (aspirated) {
+            const double mid = 0.5 * (segs[i].start_s + b);
+            add(mid, from, 0);
+            add(mid + edge, from, 1);
+        }
+        if (i + 1 == segs.size()) {
+            if (aspirated) { add(b, from, 1); }
+            break;
+        }
+        const double to = voiced(segs[i + 1]);
+        if (aspirated) {
+            const double vot = p.aspiration_s * scale;
             add(b + vot, from, 1);
-            add(b + vot + 0.5 * ramp, to, 0);
+            add(b + vot + std::max(edge, 0.5 * ramp), to, 0);
         } else if (from != to) {
             add(b - 0.5 * ramp, from, 0);
             add(b + 0.5 * ramp, to, 0);

@@ -16,6 +16,7 @@ add_executable(test_acoustics
   acoustics/test_sources.cpp
   acoustics/test_praat_agreement.cpp
   acoustics/test_formant_tracking.cpp
+  acoustics/test_midsagittal.cpp
 )
 target_link_libraries(test_acoustics PRIVATE glossa_test_support glossa_acoustics GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_acoustics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -24,7 +25,7 @@ add_executable(test_biomech biomech/test_fem.cpp biomech/test_tongue_model.cpp b
 target_link_libraries(test_biomech PRIVATE glossa_biomech GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_biomech DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(test_scores scores/test_score.cpp)
+add_executable(test_scores scores/test_score.cpp scores/test_articulation.cpp)
 target_link_libraries(test_scores PRIVATE glossa_scores GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_scores DISCOVERY_TIMEOUT 60)
 
