@@ -1,3 +1,4 @@
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -61,13 +62,16 @@ Score parseText(const std::string& text, const std::string& name) {
 }
 
 // Praat's long text TextGrid: `item [n]:` blocks with class, name and `intervals [k]:` holding
-// xmin, xmax and text.
+// xmin, xmax and text, or (point tiers) `points [k]:` holding number and mark. The phones come
+// from the chosen interval tier only (other tiers may hold words); pitch from a point tier
+// named `f0` whose marks are F0 values in Hz (what formatTextGrid writes).
 Score parseTextGrid(const std::string& text, const std::string& name) {
-    struct Tier { std::string cls, tier_name; std::vector<Segment> intervals; };
+    struct Item { double a = 0, b = 0; std::string text; int line = 0; };
+    struct Tier { std::string cls, tier_name; std::vector<Item> items; };
     std::vector<Tier> tiers;
     std::istringstream in(text);
     std::string raw;
-    Segment current;
+    Item current;
     auto value = [](const std::string& l) {
         std::string v(trim(l.substr(l.find('=') + 1)));
         if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
@@ -79,15 +83,15 @@ Score parseTextGrid(const std::string& text, const std::string& name) {
         else if (tiers.empty()) continue;
         else if (l.rfind("class =", 0) == 0) tiers.back().cls = value(l);
         else if (l.rfind("name =", 0) == 0) tiers.back().tier_name = value(l);
-        else if (l.rfind("intervals [", 0) == 0) { current = Segment{}; current.line = line; }
-        else if (l.rfind("xmin =", 0) == 0 && current.line) current.start_s = number(value(l), name, line, "xmin");
-        else if (l.rfind("xmax =", 0) == 0 && current.line) current.end_s = number(value(l), name, line, "xmax");
-        else if (l.rfind("text =", 0) == 0 && current.line) {
-            const std::string t = value(l);
-            current.phoneme = t.empty() ? "_" : canonicalPhoneme(t);
-            if (current.phoneme.empty()) throw InputError(name, line, "unknown phoneme '" + t + "'");
-            tiers.back().intervals.push_back(current);
-            current = Segment{};
+        else if (l.rfind("intervals [", 0) == 0 || l.rfind("points [", 0) == 0) { current = Item{}; current.line = line; }
+        else if (l.rfind("xmin =", 0) == 0 && current.line) current.a = number(value(l), name, line, "xmin");
+        else if (l.rfind("xmax =", 0) == 0 && current.line) current.b = number(value(l), name, line, "xmax");
+        else if (l.rfind("number =", 0) == 0 && current.line) current.a = number(value(l), name, line, "time");
+        else if ((l.rfind("text =", 0) == 0 || l.rfind("mark =", 0) == 0) && current.line) {
+            current.text = value(l);
+            current.line = line;
+            tiers.back().items.push_back(current);
+            current = Item{};
         }
     }
     const Tier* chosen = nullptr;
@@ -98,7 +102,19 @@ Score parseTextGrid(const std::string& text, const std::string& name) {
     if (!chosen) throw InputError(name, 0, "the TextGrid has no interval tier");
     Score s;
     s.file = name;
-    s.segments = chosen->intervals;
+    for (const Item& it : chosen->items) {
+        const std::string ph = it.text.empty() ? "_" : canonicalPhoneme(it.text);
+        if (ph.empty()) throw InputError(name, it.line, "unknown phoneme '" + it.text + "'");
+        s.segments.push_back({it.a, it.b, ph, it.line});
+    }
+    for (const auto& t : tiers)
+        if (t.cls == "TextTier" && t.tier_name == "f0")
+            for (const Item& it : t.items) {
+                const double hz = number(it.text, name, it.line, "F0 in Hz");
+                if (!(hz >= 40 && hz <= 800)) throw InputError(name, it.line, "F0 must be within 40..800 Hz");
+                if (!s.pitch.empty() && it.a <= s.pitch.back().time_s) throw InputError(name, it.line, "pitch times must increase");
+                s.pitch.push_back({it.a, hz});
+            }
     return s;
 }
 
@@ -130,16 +146,34 @@ std::string ipaPhoneme(const std::string& x) {
     return it == table.end() ? x : it->second;
 }
 
-std::string formatTextGrid(const std::vector<Segment>& segments, double xmin_s, double xmax_s) {
+namespace {
+
+std::string shortest(double x) {  // the shortest text that reads back as x
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string formatTextGrid(const std::vector<Segment>& segments, double xmin_s, double xmax_s,
+                           const std::vector<PitchPoint>& pitch) {
     std::ostringstream o;
-    o.precision(17);
-    o << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = " << xmin_s << "\nxmax = " << xmax_s
-      << "\ntiers? <exists>\nsize = 1\nitem []:\n    item [1]:\n        class = \"IntervalTier\"\n"
-      << "        name = \"phones\"\n        xmin = " << xmin_s << "\n        xmax = " << xmax_s
+    const std::string a = shortest(xmin_s), b = shortest(xmax_s);
+    o << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = " << a << "\nxmax = " << b
+      << "\ntiers? <exists>\nsize = " << (pitch.empty() ? 1 : 2) << "\nitem []:\n    item [1]:\n        class = \"IntervalTier\"\n"
+      << "        name = \"phones\"\n        xmin = " << a << "\n        xmax = " << b
       << "\n        intervals: size = " << segments.size() << "\n";
     for (size_t i = 0; i < segments.size(); ++i)
-        o << "        intervals [" << i + 1 << "]:\n            xmin = " << segments[i].start_s
-          << "\n            xmax = " << segments[i].end_s << "\n            text = \"" << ipaPhoneme(segments[i].phoneme) << "\"\n";
+        o << "        intervals [" << i + 1 << "]:\n            xmin = " << shortest(segments[i].start_s)
+          << "\n            xmax = " << shortest(segments[i].end_s) << "\n            text = \"" << ipaPhoneme(segments[i].phoneme) << "\"\n";
+    if (!pitch.empty()) {
+        o << "    item [2]:\n        class = \"TextTier\"\n        name = \"f0\"\n        xmin = " << a << "\n        xmax = " << b
+          << "\n        points: size = " << pitch.size() << "\n";
+        for (size_t i = 0; i < pitch.size(); ++i)
+            o << "        points [" << i + 1 << "]:\n            number = " << shortest(pitch[i].time_s)
+              << "\n            mark = \"" << shortest(pitch[i].f0_hz) << "\"\n";
+    }
     return o.str();
 }
 

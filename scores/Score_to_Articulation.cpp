@@ -125,6 +125,7 @@ Articulation scoreToArticulation(const Score& score, const TargetTable& table, c
     for (const Segment& s : a.segments) {
         const PhonemeTarget& p = table.at(s.phoneme);
         const double t = std::max(a.start_s, s.start_s - lead);
+        a.switch_s.push_back(t);
         lam.rampTo(t, transition, lambdaTarget(p, table.muscles));
         lip.rampTo(t, transition, lipTarget(p));
     }

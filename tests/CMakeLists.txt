@@ -29,6 +29,12 @@ add_executable(test_scores scores/test_score.cpp scores/test_articulation.cpp)
 target_link_libraries(test_scores PRIVATE glossa_scores GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_scores DISCOVERY_TIMEOUT 60)
 
+add_executable(test_synth synth/test_speech.cpp synth/test_speech_praat.cpp synth/SpeechChecks.cpp)
+target_include_directories(test_synth PRIVATE synth)
+target_link_libraries(test_synth PRIVATE glossa_synth glossa_test_support GTest::gtest_main glossa_warnings)
+target_compile_definitions(test_synth PRIVATE GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_synth DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # The shipped tongue model is exactly what the conversion program makes from the reference data.
 add_test(NAME tongue_model_is_reproducible
          COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/tools/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")

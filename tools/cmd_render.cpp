@@ -122,7 +122,7 @@ Runner addRenderCommand(CLI::App& app) {
         if (!opt->motion.empty()) writeTextFileAtomically(opt->motion, motionCsv(sp.frames, surf, model.mesh));
         if (!opt->contours.empty()) writeTextFileAtomically(opt->contours, contoursCsv(sp.frames, surf));
         if (!opt->textgrid.empty())
-            writeTextFileAtomically(opt->textgrid, scores::formatTextGrid(sp.articulation.segments, 0, sp.articulation.end_s));
+            writeTextFileAtomically(opt->textgrid, scores::formatTextGrid(sp.articulation.segments, 0, sp.articulation.end_s, sp.articulation.pitch));
         return static_cast<int>(kOk);
     };
 }

@@ -9,7 +9,7 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
 
-for sub in "" transfer tube formants model simulate; do
+for sub in "" transfer tube formants model simulate render; do
   if "$G" $sub --help >"$T/help" 2>&1 && grep -q -i "usage" "$T/help"; then ok; else bad "glossa $sub --help"; fi
 done
 
@@ -120,6 +120,49 @@ check_bad_cmd empty 0 ""
 printf 'time_s,HG,SL\n0,0,0\n0.01,-100,-100\n0.2,-100,-100\n' >"$T/extreme.csv"; rm -f "$T/m.csv"
 "$G" simulate "$T/extreme.csv" -o "$T/m.csv" 2>"$T/err"; rc=$?
 [ $rc -eq 3 ] && grep -qE "failed at t = [0-9.]+ s: .*(element|node) [0-9]+.*x = [-0-9.]+ mm, y = [-0-9.]+ mm" "$T/err" && [ ! -e "$T/m.csv" ] && ok || bad "failing simulation: exit $rc '$(cat "$T/err")'"
+
+# render: the main job on a shipped score; every output's contract; bit-identical reruns.
+K=$(dirname "$0")/../../scores/examples/kak.score
+"$G" render "$K" -o "$T/kak.wav" --formants "$T/kak_f.csv" --areas "$T/kak_a.csv" --motion "$T/kak_m.csv" \
+     --textgrid "$T/kak.TextGrid" 2>"$T/err" && ok || bad "render kak: $(cat "$T/err")"
+if command -v soxi >/dev/null; then
+  awk -v d="$(soxi -D "$T/kak.wav")" 'BEGIN { exit !(d > 0.64 && d < 0.66) }' && ok || bad "render: the WAV lasts the score (0.65 s)"
+fi
+"$G" formants "$T/kak.wav" -o "$T/kak_lpc.csv" && [ "$(head -1 "$T/kak_f.csv")" = "$(head -1 "$T/kak_lpc.csv")" ] && ok || bad "render --formants has the columns of glossa formants"
+[ "$(head -1 "$T/kak_m.csv")" = "$(head -1 "$T/motion.csv")" ] && ok || bad "render --motion is the MOTION format of simulate"
+"$G" tube "$T/kak_a.csv" -o "$T/kak_tube.wav" 2>"$T/err" && ok || bad "glossa tube reads render --areas: $(cat "$T/err")"
+grep -q 'name = "phones"' "$T/kak.TextGrid" && [ "$(grep -c 'intervals \[' "$T/kak.TextGrid")" -eq 5 ] && ok || bad "render --textgrid: a phones tier of 5 intervals"
+if command -v praat >/dev/null; then
+  printf 'tg = Read from file: "%s"\nn = Get number of intervals: 1\nt = Get end time\nwriteInfoLine: n, " ", t\n' "$T/kak.TextGrid" >"$T/tg.praat"
+  [ "$(praat --run "$T/tg.praat" 2>/dev/null)" = "5 0.65" ] && ok || bad "Praat opens the TextGrid: '$(praat --run "$T/tg.praat" 2>&1)'"
+fi
+"$G" render "$K" -o "$T/kak2.wav" --formants "$T/kak2_f.csv" --areas "$T/kak2_a.csv" --motion "$T/kak2_m.csv" --textgrid "$T/kak2.TextGrid"
+cmp -s "$T/kak.wav" "$T/kak2.wav" && cmp -s "$T/kak_f.csv" "$T/kak2_f.csv" && cmp -s "$T/kak_a.csv" "$T/kak2_a.csv" \
+  && cmp -s "$T/kak_m.csv" "$T/kak2_m.csv" && cmp -s "$T/kak.TextGrid" "$T/kak2.TextGrid" && ok || bad "render: reruns are byte-identical"
+"$G" render "$K" -o "$T/fast.wav" --rate 2 --textgrid "$T/fast.TextGrid" && grep -q "^xmax = 0.325$" "$T/fast.TextGrid" && ok || bad "render --rate 2 halves the timing"
+# A TextGrid score renders like the text score it came from.
+"$G" render "$T/kak.TextGrid" -o "$T/from_tg.wav" && cmp -s "$T/kak.wav" "$T/from_tg.wav" && ok || bad "render reads its own TextGrid"
+# Bad scores and target tables: FILE:LINE, exit 2, no output at all.
+check_bad_score() {  # name line content [extra options]; the error names the score, or bad.toml with --targets
+  local name=$1 line=$2 content=$3; shift 3
+  printf "%b" "$content" >"$T/$name.score"; rm -f "$T"/o.*
+  "$G" render "$T/$name.score" -o "$T/o.wav" --formants "$T/o.f" --areas "$T/o.a" --motion "$T/o.m" --textgrid "$T/o.tg" "$@" 2>"$T/err"; local rc=$?
+  local file="$T/$name.score"; [ "$name" = bad_table ] && file="$T/bad.toml"
+  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$file:$line: " "$T/err" && ! ls "$T"/o.* >/dev/null 2>&1; then ok
+  else bad "render $name: exit $rc '$(cat "$T/err")'"; fi
+}
+check_bad_score overlap 3 "0 0.1 _\n0.1 0.3 a\n0.25 0.4 k\n"
+check_bad_score gap 3 "0 0.1 _\n0.1 0.3 a\n0.35 0.4 k\n"
+check_bad_score unknown_phoneme 2 "0 0.1 _\n0.1 0.3 x\n"
+check_bad_score negative_time 1 "-0.1 0.1 _\n0.1 0.3 a\n"
+check_bad_score empty 0 ""
+check_bad_score binary 1 "\x00\x01\x02\x89PNG"
+check_bad_score bad_number 2 "0 0.1 _\n0.1 abc a\n"
+check_bad_score no_interval_tier 0 'File type = "ooTextFile"\nObject class = "TextGrid"\nxmin = 0\nxmax = 1\ntiers? <exists>\nsize = 1\nitem []:\n    item [1]:\n        class = "TextTier"\n        name = "x"\n        xmin = 0\n        xmax = 1\n        points: size = 0\n'
+printf '[phoneme._]\n[phoneme.a]\nlambda_mm = { HG = "x" }\n' >"$T/bad.toml"
+check_bad_score bad_table 3 "0 0.1 _\n0.1 0.3 a\n" --targets "$T/bad.toml"
+printf '[phoneme._]\n' >"$T/bad.toml"
+check_bad_score no_target 2 "0 0.1 _\n0.1 0.3 a\n" --targets "$T/bad.toml"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -110,3 +110,59 @@ TEST(Score, TextGridWithoutIntervalTierIsAnError) {
 }
 
 }  // namespace
+
+TEST(Score, TextGridRoundTripKeepsSegmentsAndPitch) {
+    const Score s = parseScore("0 0.1 _\n0.1 0.2 k\n0.2 0.45 E\n0.45 0.6 _\nf0 0.1 110\nf0 0.45 92.5\n", "s.score");
+    const Score t = parseScore(formatTextGrid(s.segments, 0, 0.6, s.pitch), "s.TextGrid");
+    ASSERT_EQ(t.segments.size(), s.segments.size());
+    for (size_t i = 0; i < s.segments.size(); ++i) {
+        EXPECT_EQ(t.segments[i].phoneme, s.segments[i].phoneme);
+        EXPECT_DOUBLE_EQ(t.segments[i].start_s, s.segments[i].start_s);
+        EXPECT_DOUBLE_EQ(t.segments[i].end_s, s.segments[i].end_s);
+    }
+    ASSERT_EQ(t.pitch.size(), 2u);
+    EXPECT_DOUBLE_EQ(t.pitch[1].time_s, 0.45);
+    EXPECT_DOUBLE_EQ(t.pitch[1].f0_hz, 92.5);
+}
+
+TEST(Score, OnlyThePhonesTierMustHoldPhonemes) {
+    const std::string tg = R"(File type = "ooTextFile"
+Object class = "TextGrid"
+xmin = 0
+xmax = 0.3
+tiers? <exists>
+size = 2
+item []:
+    item [1]:
+        class = "IntervalTier"
+        name = "words"
+        xmin = 0
+        xmax = 0.3
+        intervals: size = 1
+        intervals [1]:
+            xmin = 0
+            xmax = 0.3
+            text = "caque"
+    item [2]:
+        class = "IntervalTier"
+        name = "phones"
+        xmin = 0
+        xmax = 0.3
+        intervals: size = 3
+        intervals [1]:
+            xmin = 0
+            xmax = 0.1
+            text = "k"
+        intervals [2]:
+            xmin = 0.1
+            xmax = 0.2
+            text = "a"
+        intervals [3]:
+            xmin = 0.2
+            xmax = 0.3
+            text = "k"
+)";
+    const Score s = parseScore(tg, "w.TextGrid");
+    ASSERT_EQ(s.segments.size(), 3u);
+    EXPECT_EQ(s.segments[1].phoneme, "a");
+}

@@ -51,7 +51,10 @@ struct NoiseSettings {
     double frication_gain_pa = 2e-7;        // p_noise = gain·(Re² − Re_c²)·N(0,1), Pa
     bool bursts = true;
     double occlusion_area_m2 = 1e-7;        // a tract narrower than 0.1 mm² counts as closed
-    double burst_pressure_pa = 30;          // r.m.s. burst noise after a ≥ 30 ms closure
+    // r.m.s. burst noise after a ≥ 30 ms closure. The burst stands for the release of the
+    // intraoral overpressure (≈ lung pressure, 800 Pa; Stevens 1998 ch. 7) that this flow-source
+    // model does not build up; 200 Pa puts a /k/ burst ≈ 10 dB below the vowel, as in speech.
+    double burst_pressure_pa = 200;
     double burst_decay_s = 0.006;           // exponential decay of the burst
     double noise_corner_hz = 2000;          // turbulence and burst noise: −12 dB/oct above this
     uint64_t seed = 1;

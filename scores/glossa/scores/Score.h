@@ -3,7 +3,7 @@
 //   text:      one segment per line `START_S END_S PHONEME` (seconds, contiguous, increasing),
 //              `f0 TIME_S HZ` lines for pitch points, `#` starts a comment;
 //   TextGrid:  the interval tier named `phones`, else the first interval tier; empty intervals
-//              are silence.
+//              are silence; pitch points from a point tier named `f0` (marks in Hz).
 // Phonemes: the French oral vowels i e ɛ a ɔ o u y ø œ ə (UTF-8 IPA or X-SAMPA i e E a O o u y 2 9
 // @), the velar stops k g, and `_` (silence). Stored in their X-SAMPA spelling.
 #pragma once
@@ -41,9 +41,11 @@ Score parseScore(const std::string& text, const std::string& name);
 
 namespace glossa::scores {
 
-// A Praat long-text TextGrid with one interval tier `phones` holding the segments (IPA labels,
-// `_` as an empty interval), over xmin..xmax.
-std::string formatTextGrid(const std::vector<Segment>& segments, double xmin_s, double xmax_s);
+// A Praat long-text TextGrid with an interval tier `phones` holding the segments (IPA labels,
+// `_` as an empty interval) over xmin..xmax, and, when given, a point tier `f0` (marks in Hz),
+// so that readScore gives the same score back.
+std::string formatTextGrid(const std::vector<Segment>& segments, double xmin_s, double xmax_s,
+                           const std::vector<PitchPoint>& pitch = {});
 
 // The IPA spelling of an X-SAMPA phoneme glossa knows ("" for silence).
 std::string ipaPhoneme(const std::string& xsampa);

@@ -33,6 +33,7 @@ struct Articulation {
     double start_s = 0, end_s = 0;
     std::vector<Segment> segments;         // as rendered (times after the rate)
     MotorCommands lambda;                  // every muscle of the table
+    std::vector<double> switch_s;          // when each segment's targets take over (one per segment)
     std::vector<LipPoint> lips;            // piecewise-linear, held outside
     std::vector<GlottalPoint> glottis;     // piecewise-linear, held outside
     std::vector<PitchPoint> pitch;         // piecewise-linear, held outside; never empty

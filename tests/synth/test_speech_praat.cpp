@@ -1,0 +1,72 @@
+// Issue 5's acoustic checks as Praat sees the rendered WAV (ceiling 5000 Hz, medians over the
+// vowel's middle half): the vowel regions, and the agreement of the exact per-frame formants
+// (`glossa render --formants`) with Praat within 5 % or 25 Hz. Skipped without praat.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "SpeechChecks.h"
+#include "TestSupport.h"
+#include "glossa/acoustics/Waveform_io.h"
+
+using namespace glossa;
+using namespace glossa::test;
+
+namespace {
+
+// Praat's F1–F3 medians between t0 and t1 from measure.sh's CSV (time,F1,F2,F3,…).
+std::array<double, 3> praatMedians(const std::string& wav, double t0, double t1) {
+    const std::string out = wav + ".praat.csv";
+    const std::string cmd = "sh '" + sharedDir() + "/tools/praat/measure.sh' '" + wav + "' '" + out + "' 5000 >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) return {NAN, NAN, NAN};
+    std::ifstream in(out);
+    std::string line;
+    std::getline(in, line);
+    std::array<std::vector<double>, 3> v;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::string cell;
+        std::vector<std::string> c;
+        while (std::getline(ss, cell, ',')) c.push_back(cell);
+        if (c.size() < 4) continue;
+        const double t = std::stod(c[0]);
+        if (t < t0 || t > t1) continue;
+        for (int f = 0; f < 3; ++f)
+            if (c[f + 1] != "NA" && c[f + 1] != "--undefined--") v[f].push_back(std::stod(c[f + 1]));
+    }
+    std::array<double, 3> m{NAN, NAN, NAN};
+    for (int f = 0; f < 3; ++f)
+        if (!v[f].empty()) {
+            std::nth_element(v[f].begin(), v[f].begin() + v[f].size() / 2, v[f].end());
+            m[f] = v[f][v[f].size() / 2];
+        }
+    return m;
+}
+
+class KvkPraat : public ::testing::TestWithParam<const char*> {};
+
+}  // namespace
+
+TEST_P(KvkPraat, VowelQualityAndExactFormantsAgreeWithPraat) {
+    if (!praatAvailable()) GTEST_SKIP() << "praat not installed";
+    const std::string name = GetParam();
+    const RenderedExample r = renderExample(scores::readScore(exampleScore(name)), true);
+    const std::string wav = tempPath(name + ".wav");
+    acoustics::writeWav(wav, r.speech.sound);
+    const char vowel[2] = {name[1], 0};
+    const scores::Segment& v = segmentOf(r.speech, vowel);
+    const double t0 = v.start_s + 0.25 * (v.end_s - v.start_s), t1 = v.end_s - 0.25 * (v.end_s - v.start_s);
+    const auto P = praatMedians(wav, t0, t1);
+    const auto E = medianFormants(r.speech, v);
+    ASSERT_TRUE(std::isfinite(P[0]) && std::isfinite(P[1]) && std::isfinite(P[2])) << "Praat found no formants";
+    if (name == "kak") { EXPECT_GE(P[0], 550); EXPECT_GE(P[1], 1000); EXPECT_LE(P[1], 1700); }
+    if (name == "kik") { EXPECT_LE(P[0], 400); EXPECT_GE(P[1], 1800); }
+    if (name == "kuk") { EXPECT_LE(P[0], 420); EXPECT_LE(P[1], 1100); }
+    for (int f = 0; f < 3; ++f)
+        EXPECT_LE(std::abs(E[f] - P[f]), std::max(0.05 * P[f], 25.0)) << name << " F" << f + 1 << ": exact " << E[f] << ", Praat " << P[f];
+    RecordProperty("F1_F2_F3_praat", std::to_string(P[0]) + " " + std::to_string(P[1]) + " " + std::to_string(P[2]));
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, KvkPraat, ::testing::Values("kak", "kik", "kuk"));
