@@ -37,7 +37,9 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
     }
     for (size_t m = 0; m < model.muscles.size(); ++m)
         for (const auto& f : model.muscles[m].fibers) {
-            FiberData fd{static_cast<int>(m), {}, model.fiberLength(f, x0), {}, {}, {}, {}};
+            FiberData fd;
+            fd.muscle = static_cast<int>(m);
+            fd.rest_m = model.fiberLength(f, x0);
             for (const auto& p : f.points) {
                 Point pt;
                 if (p.kind == FiberPoint::Kind::node) { pt.nodes = {p.node}; pt.w = {1.0}; }
@@ -64,6 +66,15 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
                     for (int l : fd.point_local[q])
                         if (std::find(seg.begin(), seg.end(), l) == seg.end()) { seg.push_back(l); seg.push_back(l + 1); }
                 fd.segment_dofs.push_back(seg);
+                // s = Σ_k w_k⁺ x_k − Σ_k w_k⁻ x_k: signed weights of the segment's nodes, and
+                // where each one's dofs sit among the segment's.
+                std::vector<FiberData::Term> terms;
+                auto pos = [&](int l) { return static_cast<int>(std::find(seg.begin(), seg.end(), l) - seg.begin()); };
+                for (size_t k = 0; k < fd.points[i + 1].nodes.size(); ++k)
+                    terms.push_back({fd.point_local[i + 1][k], pos(fd.point_local[i + 1][k]), fd.points[i + 1].w[k]});
+                for (size_t k = 0; k < fd.points[i].nodes.size(); ++k)
+                    terms.push_back({fd.point_local[i][k], pos(fd.point_local[i][k]), -fd.points[i].w[k]});
+                fd.segment_terms.push_back(std::move(terms));
             }
             fibers_.push_back(std::move(fd));
         }
@@ -116,26 +127,23 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     for (int a = 0; a < n; ++a) vl[a] = v[fd.dofs[a]];
     std::vector<Eigen::Vector2d> p(np);
     for (int i = 0; i < np; ++i) p[i] = position(fd.points[i], x);
-    struct Segment { Eigen::Matrix2d h; std::vector<std::pair<int, double>> terms; };
-    std::vector<Segment> segs(np - 1);
+    std::vector<Eigen::Matrix2d> h(np - 1);     // per segment: ∂²|s|/∂s²
+    std::vector<char> has(np - 1, 0);
     double l = 0;
     for (int i = 0; i + 1 < np; ++i) {
         const Eigen::Vector2d s = p[i + 1] - p[i];
         const double len = s.norm();
         if (len < 1e-12) continue;
         l += len;
+        has[i] = 1;
         const Eigen::Vector2d t = s / len;
-        Segment& sg = segs[i];
-        sg.h = (Eigen::Matrix2d::Identity() - t * t.transpose()) / len;
-        // s = Σ_k w_k⁺ x_k − Σ_k w_k⁻ x_k: signed weights of the segment's nodes.
-        for (size_t k = 0; k < fd.points[i + 1].nodes.size(); ++k) sg.terms.emplace_back(fd.point_local[i + 1][k], fd.points[i + 1].w[k]);
-        for (size_t k = 0; k < fd.points[i].nodes.size(); ++k) sg.terms.emplace_back(fd.point_local[i][k], -fd.points[i].w[k]);
+        h[i] = (Eigen::Matrix2d::Identity() - t * t.transpose()) / len;
         Eigen::Vector2d ds = Eigen::Vector2d::Zero();  // ds/dt
-        for (const auto& [a, wa] : sg.terms) ds += wa * vl.segment<2>(a);
-        const Eigen::Vector2d hds = sg.h * ds;
-        for (const auto& [a, wa] : sg.terms) {
-            g.segment<2>(a) += wa * t;
-            Hv.segment<2>(a) += wa * hds;
+        for (const auto& term : fd.segment_terms[i]) ds += term.w * vl.segment<2>(term.local);
+        const Eigen::Vector2d hds = h[i] * ds;
+        for (const auto& term : fd.segment_terms[i]) {
+            g.segment<2>(term.local) += term.w * t;
+            Hv.segment<2>(term.local) += term.w * hds;
         }
     }
     const MuscleLaw& ml = s_.muscle;
@@ -194,18 +202,15 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     // ∂f/∂x = −g·(∂F/∂x)ᵀ − F·H, ∂f/∂v = −g·(∂F/∂v)ᵀ: the −F·H blocks go to the sparse matrix,
     // the rank-one parts to low_rank.
     double* val = dfdx->valuePtr();
-    for (size_t i = 0; i < segs.size(); ++i) {
-        const Segment& sg = segs[i];
-        if (sg.terms.empty()) continue;
-        const auto& sd = fd.segment_dofs[i];
+    for (size_t i = 0; i < h.size(); ++i) {
+        if (!has[i]) continue;
         const auto& sl = fd.segment_slot[i];
-        const int m = static_cast<int>(sd.size());
-        auto localOf = [&](int dof) { return static_cast<int>(std::find(sd.begin(), sd.end(), dof) - sd.begin()); };
-        for (const auto& [a, wa] : sg.terms)
-            for (const auto& [b, wb] : sg.terms) {
-                const int ra = localOf(a), cb = localOf(b);
+        const int m = static_cast<int>(fd.segment_dofs[i].size());
+        for (const auto& ta : fd.segment_terms[i])
+            for (const auto& tb : fd.segment_terms[i]) {
+                const double fw = F * ta.w * tb.w;
                 for (int r = 0; r < 2; ++r)
-                    for (int q = 0; q < 2; ++q) val[sl[(ra + r) * m + cb + q]] -= F * wa * wb * sg.h(r, q);
+                    for (int q = 0; q < 2; ++q) val[sl[(ta.pos + r) * m + tb.pos + q]] -= fw * h[i](r, q);
             }
     }
     RankOne r1;

@@ -13,7 +13,7 @@ namespace glossa::biomech {
 namespace {
 // Modified Newton: a correction larger than this fraction of the previous one means the kept
 // matrix has gone stale (IDA's convergence-rate test).
-constexpr double kConvergenceRatio = 0.3;
+constexpr double kConvergenceRatio = 0.7;
 
 }  // namespace
 
@@ -38,6 +38,9 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
     forces_.bindPattern(pattern_);
     fixed_.assign(body_.dofs(), false);
     for (int n : model.fixed_nodes) fixed_[2 * n] = fixed_[2 * n + 1] = true;
+    free_index_.assign(body_.dofs(), -1);
+    for (int d = 0; d < body_.dofs(); ++d)
+        if (!fixed_[d]) { free_index_[d] = static_cast<int>(free_dofs_.size()); free_dofs_.push_back(d); }
     stiffening_.assign(model.mesh.elementCount(), 1.0);
     // Index maps into the joint pattern, computed once.
     const SparseMatrix& fp = body_.pattern();
@@ -94,30 +97,43 @@ void TongueSimulation::evaluate(const Vector& x, const Vector& v, const std::vec
     forces_.add(x, v, lambda, r, Kx, Kv, low_rank, nullptr, nullptr);
 }
 
-// Newton's matrix: the sparse part (tissue, damping, springs, contact, the fibres' segment-local
+// Newton's matrix on the free dofs: the sparse part (tissue, damping, springs, contact, the fibres' segment-local
 // terms) scattered into a dense matrix, plus every active fibre's rank-one term g·qᵀ, added on
 // the fibre's own dofs only (q = ∂F/∂x + cv·∂F/∂v); then one dense LU. At 240 dofs this is
 // cheaper than a sparse LU with a Woodbury correction of ≈ 100 columns (0.6 ms against 2 ms per
 // factorisation here) and needs no choice of which fibres to keep.
 void TongueSimulation::factorise(const std::vector<TongueForces::RankOne>& terms, double cv) {
-    const int n = body_.dofs();
+    const int n = static_cast<int>(free_dofs_.size());
     dense_.setZero(n, n);
-    for (int c = 0; c < n; ++c)
-        for (SparseMatrix::InnerIterator it(jac_, c); it; ++it) dense_(it.row(), c) = it.value();
+    for (int c = 0; c < body_.dofs(); ++c) {
+        const int fc = free_index_[c];
+        if (fc < 0) continue;
+        for (SparseMatrix::InnerIterator it(jac_, c); it; ++it)
+            if (free_index_[it.row()] >= 0) dense_(free_index_[it.row()], fc) = static_cast<NewtonScalar>(it.value());
+    }
     for (const auto& r1 : terms) {
         const int m = static_cast<int>(r1.dofs.size());
         for (int b = 0; b < m; ++b) {
-            const int db = r1.dofs[b];
-            if (fixed_[db]) continue;  // the fixed rows and columns stay the identity's
+            const int fb = free_index_[r1.dofs[b]];
+            if (fb < 0) continue;  // fixed dofs are not unknowns
             const double qb = r1.dFdx[b] + cv * r1.dFdv[b];
-            for (int i = 0; i < m; ++i)
-                if (!fixed_[r1.dofs[i]]) dense_(r1.dofs[i], db) += r1.g[i] * qb;
+            for (int i = 0; i < m; ++i) {
+                const int fi = free_index_[r1.dofs[i]];
+                if (fi >= 0) dense_(fi, fb) += static_cast<NewtonScalar>(r1.g[i] * qb);
+            }
         }
     }
     lu_.compute(dense_);
 }
 
-Vector TongueSimulation::solveNewton(const Vector& res) const { return lu_.solve(res); }
+Vector TongueSimulation::solveNewton(const Vector& res) const {
+    Eigen::Matrix<NewtonScalar, Eigen::Dynamic, 1> r(free_dofs_.size());
+    for (size_t k = 0; k < free_dofs_.size(); ++k) r[k] = static_cast<NewtonScalar>(res[free_dofs_[k]]);
+    const Eigen::Matrix<NewtonScalar, Eigen::Dynamic, 1> y = lu_.solve(r);
+    Vector dx = Vector::Zero(res.size());
+    for (size_t k = 0; k < free_dofs_.size(); ++k) dx[free_dofs_[k]] = y[k];
+    return dx;
+}
 
 // BDF2 with variable steps (ω = h/h_prev; Hairer & Wanner II, §III.5), y' ≈ α₀y_{n+1} + α₁y_n + α₂y_{n−1}
 // applied to x and to v, so that v_{n+1} and a_{n+1} are functions of x_{n+1} alone. The first

@@ -83,12 +83,17 @@ private:
         Eigen::Vector2d fixed = Eigen::Vector2d::Zero();
     };
     struct FiberData {
-        int muscle;
+        struct Term {
+            int local, pos;  // the node's x dof among the fibre's dofs, and among its segment's
+            double w;        // signed weight in the segment vector
+        };
+        int muscle = 0;
         std::vector<Point> points;
-        double rest_m;
+        double rest_m = 0;
         std::vector<int> dofs;                          // the fibre's distinct dofs
         std::vector<std::vector<int>> point_local;      // per point: local index of each node's x dof
         std::vector<std::vector<int>> segment_dofs;     // per segment: local dofs of its two points
+        std::vector<std::vector<Term>> segment_terms;   // per segment: its nodes' weights
         std::vector<std::vector<int>> segment_slot;     // per segment: their pairs in the bound pattern
     };
     Eigen::Vector2d position(const Point& p, const Vector& x) const;

@@ -34,8 +34,11 @@ struct SimulationSettings {
     double initial_step_s = 5e-4, min_step_s = 1e-5, max_step_s = 0.005;  // s
     int max_newton_iterations = 12;
     double newton_tolerance_m = 3e-6;  // Newton correction, m
-    int jacobian_refresh = 6;          // modified Newton: a new factorisation every this many iterations
-    double jacobian_reuse_ratio = 2.0; // reuse the matrix for step sizes within this factor of its own
+    // Modified Newton: a new factorisation every this many iterations at most, and the matrix
+    // reused for steps whose α₀ (≈ 1.5/h) is within this factor of its own. Tuned on the
+    // shipped scores by the factorisation and iteration counts (docs/tongue-model.md).
+    int jacobian_refresh = 10;
+    double jacobian_reuse_ratio = 3.0;
     void validate() const;          // throws std::invalid_argument
 };
 
@@ -91,8 +94,13 @@ private:
     std::vector<int> diag_slot_;         // per dof: its diagonal entry
     std::vector<int> dirichlet_off_;     // entries zeroed for fixed dofs (off-diagonal)
     SparseMatrix kint_, kx_, kv_, jac_;  // work matrices (fixed patterns)
-    Eigen::MatrixXd dense_;              // Newton's matrix
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;  // kept across steps of similar size (as IDA does)
+    // Newton's matrix on the free dofs, in single precision: the corrections only need to point
+    // the right way (the residual is double; Newton refines), and its LU is twice as fast.
+    using NewtonScalar = float;
+    using NewtonMatrix = Eigen::Matrix<NewtonScalar, Eigen::Dynamic, Eigen::Dynamic>;
+    NewtonMatrix dense_;
+    Eigen::PartialPivLU<NewtonMatrix> lu_;  // kept across steps of similar size (as IDA does)
+    std::vector<int> free_dofs_, free_index_;  // free dof k ↔ dof; dof → free index or −1
     double newton_a0_ = -1;              // the α₀ lu_ was made for; < 0: none
     bool slow_step_ = false;             // the last step needed many iterations: refresh at once
     int stuck_node_ = 0;                 // node of the largest Newton correction (for messages)
