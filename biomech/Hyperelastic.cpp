@@ -14,7 +14,7 @@ StressTangent yeohIsochoric(const Matrix2& F, double c10, double c20) {
     const double J = F.determinant();
     const Matrix2 FiT = F.inverse().transpose();
     const double I1 = F.squaredNorm() + 1.0;
-    const double Jm23 = std::pow(J, -2.0 / 3.0);
+    const double Jm23 = 1.0 / std::cbrt(J * J);  // J^(−2/3); cbrt is ≈ 3× cheaper than pow
     const double Ib = Jm23 * I1;
     const Matrix2 g = Jm23 * (2.0 * F - (2.0 / 3.0) * I1 * FiT);  // ∂Ī₁/∂F
     const double W1 = c10 + 2 * c20 * (Ib - 3), W2 = 2 * c20;

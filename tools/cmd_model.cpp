@@ -30,6 +30,7 @@ std::string svgDrawing(const biomech::TongueModel& m) {
     for (const auto& p : x) extend(p);
     for (const auto& w : m.walls) for (const auto& p : w.points_m) extend(p);
     for (const auto& w : m.outlines) for (const auto& p : w.points_m) extend(p);
+    for (const auto& g : m.grid) { extend(g.inner_m); extend(g.outer_m); }
     for (const auto& mu : m.muscles) for (const auto& f : mu.fibers) for (const auto& p : f.points) extend(m.position(p, x));
     const double pad = 0.005, s = 1000;  // mm
     std::ostringstream o;
@@ -54,6 +55,10 @@ std::string svgDrawing(const biomech::TongueModel& m) {
         for (size_t i = 0; i < ol.points_m.size(); ++i) o << (i ? " L" : "M") << X(ol.points_m[i].x()) << "," << Y(ol.points_m[i].y());
         o << "\"><title>" << ol.name << "</title></path>\n";
     }
+    for (size_t g = 0; g < m.grid.size(); ++g)  // the area-function grid (Maeda's semi-polar lines)
+        o << "<line x1=\"" << X(m.grid[g].inner_m.x()) << "\" y1=\"" << Y(m.grid[g].inner_m.y()) << "\" x2=\""
+          << X(m.grid[g].outer_m.x()) << "\" y2=\"" << Y(m.grid[g].outer_m.y())
+          << "\" stroke=\"#999\" stroke-width=\"0.15\"><title>grid line " << g + 1 << "</title></line>\n";
     for (const auto& [name, p] : m.landmarks)
         o << "<circle cx=\"" << X(p.x()) << "\" cy=\"" << Y(p.y()) << "\" r=\"0.8\" fill=\"#1f3a93\"><title>" << name << "</title></circle>\n";
     for (const auto& mu : m.muscles) {
@@ -84,7 +89,7 @@ Runner addModelCommand(CLI::App& app) {
     auto opt = std::make_shared<ModelOptions>();
     CLI::App* sub = app.add_subcommand("model", "Summary and drawing of the biomechanical tongue model");
     sub->add_option("--model", opt->model, "model file (glossa-tongue-2d JSON)")->capture_default_str();
-    sub->add_option("--svg", opt->svg, "write a drawing of the model: mesh, muscle fibres, walls");
+    sub->add_option("--svg", opt->svg, "write a drawing of the model: mesh, muscle fibres, walls, area-function grid");
     sub->footer("Rest lengths are those of each muscle's longest macrofibre. Model: docs/tongue-model.md.");
     return [opt]() {
         const biomech::TongueModel m = biomech::readTongueModel(opt->model);
@@ -105,6 +110,9 @@ Runner addModelCommand(CLI::App& app) {
         for (const auto& [name, p] : m.landmarks) std::printf("landmark %s: %.1f, %.1f mm\n", name.c_str(), p.x() * 1e3, p.y() * 1e3);
         std::printf("lips: tube %.0f mm, opening %.0f x %.0f mm\n", m.lips.length_m * 1e3, m.lips.opening_height_m * 1e3,
                     m.lips.opening_width_m * 1e3);
+        if (!m.grid.empty())
+            std::printf("area-function grid: %zu lines, A = %.2f*alpha*w^beta; larynx law %.2f*w^%.2f over %.0f mm\n", m.grid.size(),
+                        m.grid_area_scale, m.larynx_law.alpha, m.larynx_law.beta, m.larynx_law.length_m * 1e3);
         if (!opt->svg.empty()) writeTextFileAtomically(opt->svg, svgDrawing(m));
         return static_cast<int>(kOk);
     };
