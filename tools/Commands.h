@@ -16,5 +16,6 @@ Runner addFormantsCommand(CLI::App& app);
 Runner addModelCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
+Runner addCheckCommand(CLI::App& app);
 
 }  // namespace glossa::tools

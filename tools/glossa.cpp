@@ -5,6 +5,7 @@
 //   model      the tongue model: muscles, figure
 //   simulate   the FEM tongue under λ commands
 //   render     a phoneme score → speech (the main job)
+//   check      acoustic regression tests of rendered scores
 #include <iostream>
 #include <map>
 
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     add(addModelCommand);
     add(addSimulateCommand);
     add(addRenderCommand);
+    add(addCheckCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

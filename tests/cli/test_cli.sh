@@ -9,7 +9,7 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
 
-for sub in "" transfer tube formants model simulate render; do
+for sub in "" transfer tube formants model simulate render check; do
   if "$G" $sub --help >"$T/help" 2>&1 && grep -q -i "usage" "$T/help"; then ok; else bad "glossa $sub --help"; fi
 done
 
@@ -163,6 +163,36 @@ printf '[phoneme._]\n[phoneme.a]\nlambda_mm = { HG = "x" }\n' >"$T/bad.toml"
 check_bad_score bad_table 3 "0 0.1 _\n0.1 0.3 a\n" --targets "$T/bad.toml"
 printf '[phoneme._]\n' >"$T/bad.toml"
 check_bad_score no_target 2 "0 0.1 _\n0.1 0.3 a\n" --targets "$T/bad.toml"
+
+# check: a true suite passes (exit 0), a false expectation fails naming its case (exit 1),
+# JUnit XML on request, a bad suite is FILE:LINE with exit 2 and no output.
+cp "$K" "$T/kak.score"
+printf '[[case]]\nname = "kak ok"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "a"\n  F1_hz = [500, 900]\n  source = "area"\n  [[case.expect]]\n  segment = "k"\n  closure = true\n' >"$T/true.toml"
+"$G" check "$T/true.toml" --junit "$T/j.xml" >"$T/out" 2>&1; rc=$?
+[ $rc -eq 0 ] && grep -q "^2 passed, 0 failed$" "$T/out" && grep -q "^PASS kak ok: a F1_hz (area) = [0-9]*, expected \[500, 900\]$" "$T/out" \
+  && grep -q '<testsuite name=.* tests="2" failures="0"' "$T/j.xml" && ok || bad "check: a true suite: exit $rc '$(cat "$T/out")'"
+printf '[[case]]\nname = "kak wrong"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "a"\n  F1_hz = [200, 300]\n  [[case.expect]]\n  segment = "a"\n  closure = true\n' >"$T/false.toml"
+"$G" check "$T/false.toml" --junit "$T/jf.xml" >"$T/out" 2>&1; rc=$?
+[ $rc -eq 1 ] && grep -q "^FAIL kak wrong: a F1_hz (audio)" "$T/out" && grep -q "^FAIL kak wrong: a closure = false, expected true$" "$T/out" \
+  && grep -q "^0 passed, 2 failed$" "$T/out" && grep -q '<failure message="measured' "$T/jf.xml" && ok || bad "check: a false suite: exit $rc '$(cat "$T/out")'"
+check_bad_suite() {  # name line content
+  local name=$1 line=$2; printf "%b" "$3" >"$T/$name.toml"; rm -f "$T/jb.xml"
+  "$G" check "$T/$name.toml" --junit "$T/jb.xml" >"$T/out" 2>"$T/err"; local rc=$?
+  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$T/$name.toml:$line: " "$T/err" && [ ! -e "$T/jb.xml" ] && [ ! -s "$T/out" ]; then ok
+  else bad "check $name: exit $rc '$(cat "$T/err")'"; fi
+}
+check_bad_suite syntax 2 '[[case]]\nname = \n'
+check_bad_suite unknown_key 4 '[[case]]\nname = "x"\nscore = "kak.score"\ncolour = 1\n'
+check_bad_suite missing_score 3 '[[case]]\nname = "x"\nscore = "nowhere.score"\n  [[case.expect]]\n  segment = "a"\n  closure = true\n'
+check_bad_suite bad_range 6 '[[case]]\nname = "x"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "a"\n  F1_hz = [900, 500]\n'
+check_bad_suite bad_source 7 '[[case]]\nname = "x"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "a"\n  F1_hz = [500, 900]\n  source = "ear"\n'
+check_bad_suite unknown_phoneme 5 '[[case]]\nname = "x"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "q"\n  closure = true\n'
+check_bad_suite no_expectation 1 '[[case]]\nname = "x"\nscore = "kak.score"\n'
+check_bad_suite empty 0 ''
+printf '0 0.1 _\n0.1 0.2 x\n' >"$T/bad_in_suite.score"
+printf '[[case]]\nname = "good"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "k"\n  closure = true\n[[case]]\nname = "bad"\nscore = "bad_in_suite.score"\n  [[case.expect]]\n  segment = "a"\n  closure = true\n' >"$T/badscore.toml"
+"$G" check "$T/badscore.toml" >"$T/out" 2>"$T/err"; rc=$?
+[ $rc -eq 2 ] && grep -qE "^$T/bad_in_suite.score:2: " "$T/err" && [ ! -s "$T/out" ] && ok || bad "check: a bad score in the suite is found before any rendering: exit $rc '$(cat "$T/err")'"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -1,0 +1,65 @@
+// CheckSuite: acoustic regression tests for users (issue 6, `glossa check`). A TOML suite lists
+// cases — a score (path relative to the suite file), an optional rate — each with expectations
+// on named segments, measured over the segment's middle half (every occurrence of it, or the
+// one given by `occurrence`, 1-based):
+//   F1_hz … F4_hz = [lo, hi]   the median formant, inclusive range; source = "audio" (glossa's
+//                              Praat-compatible tracker on the rendered sound, ceiling 5000 Hz)
+//                              or "area" (the exact formants of the area functions)
+//   closure = true | false     the segment does (not) contain an occlusion of the tract
+#pragma once
+#include <string>
+#include <vector>
+
+namespace glossa::synth {
+
+struct Expectation {
+    int line = 0;
+    std::string segment;           // X-SAMPA
+    int occurrence = 0;            // 0: every occurrence
+    std::string source = "audio";  // "audio" | "area"
+    struct Range { int formant; double lo, hi; };
+    std::vector<Range> formants;   // formant 1..4
+    int closure = -1;              // -1: not checked, 0: no occlusion, 1: an occlusion
+};
+
+struct CheckCase {
+    int line = 0;
+    std::string name, score;  // score: resolved path
+    double rate = 1;
+    std::vector<Expectation> expect;
+};
+
+struct CheckSuite {
+    std::string file;
+    std::vector<CheckCase> cases;
+};
+
+// Reads a suite; any problem (syntax, unknown key, bad range, missing score file) is an
+// InputError at FILE:LINE.
+CheckSuite readCheckSuite(const std::string& path);
+
+struct CheckResult {
+    std::string case_name, what;   // what: e.g. "a F1_hz (audio)" or "k closure"
+    bool pass = false;
+    double measured = 0;           // Hz, or 1/0 for a closure
+    std::string measured_text;     // as printed: "574" or "true"
+    std::string expected;          // e.g. "[550, 800]" or "true"
+    double seconds = 0;            // render time of the case (on its first result)
+};
+
+}  // namespace glossa::synth
+
+namespace glossa::scores { struct TargetTable; }
+namespace glossa::biomech { struct TongueModel; }
+
+namespace glossa::synth {
+
+// Renders the case (the default pipeline, the case's rate) and measures every expectation.
+// A bad score is an InputError at its FILE:LINE; a failed simulation a SimulationError.
+std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::TargetTable& targets,
+                                      const biomech::TongueModel& model);
+
+// JUnit XML (one testsuite, one testcase per expectation) for CI dashboards.
+std::string formatJUnit(const std::string& suite_name, const std::vector<CheckResult>& results);
+
+}  // namespace glossa::synth
