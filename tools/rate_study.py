@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""rate_study.py — the seed paper's speaking-rate experiment (Perrier et al. 2003, §3.2; issue 6).
+
+    tools/rate_study.py [--glossa build/tools/glossa] [--rates 1,1.8] [--out out/rate_study]
+
+Renders /kak/ and /kik/ (scores/examples) at each rate with the same targets (`glossa render
+--rate`), then writes OUT/rate_study.csv — per score and rate: the vowel's formants over its
+middle half (glossa's Praat-compatible tracker on the audio, and the exact formants of the area
+functions), the dorsum (TD) and tip (TT) positions at the vowel's midpoint, the vowel's
+duration — and OUT/rate_study.svg: the mid-sagittal contours at the vowel's midpoint and the TD
+trajectories, normal against fast, like the seed's Figure 6 (needs Debian's python3-matplotlib;
+the CSV is written without it). Standard library otherwise.
+"""
+import argparse, csv, os, statistics, subprocess, sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def render(glossa, score, rate, out, tag):
+    files = {k: os.path.join(out, f"{tag}.{k}") for k in ("wav", "areaformants.csv", "motion.csv", "contours.csv", "TextGrid")}
+    subprocess.run([glossa, "render", score, "-o", files["wav"], "--rate", str(rate), "--formants", files["areaformants.csv"],
+                    "--motion", files["motion.csv"], "--contours", files["contours.csv"], "--textgrid", files["TextGrid"]], check=True)
+    subprocess.run([glossa, "formants", files["wav"], "-o", os.path.join(out, f"{tag}.audioformants.csv")], check=True)
+    files["audioformants.csv"] = os.path.join(out, f"{tag}.audioformants.csv")
+    return files
+
+
+def vowel_interval(textgrid, vowel):
+    lines = [l.strip() for l in open(textgrid, encoding="utf-8")]
+    for i, l in enumerate(lines):
+        if l == f'text = "{vowel}"':
+            return float(lines[i - 2].split("=")[1]), float(lines[i - 1].split("=")[1])
+    raise SystemExit(f"{textgrid}: no segment {vowel}")
+
+
+def medians(path, t0, t1):
+    rows = [r for r in csv.DictReader(open(path)) if t0 <= float(r["time_s"]) <= t1]
+    return [statistics.median(float(r[f"F{k}_hz"]) for r in rows if r[f"F{k}_hz"]) for k in (1, 2, 3)]
+
+
+def at(path, t, cols):
+    rows = list(csv.DictReader(open(path)))
+    r = min(rows, key=lambda r: abs(float(r["time_s"]) - t))
+    return [float(r[c]) for c in cols]
+
+
+def figure(results, out):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("rate_study: no matplotlib (apt-get install python3-matplotlib): CSV only", file=sys.stderr)
+        return
+    fig, axes = plt.subplots(1, len(results), figsize=(6 * len(results), 5.5))
+    for ax, (name, runs) in zip(axes, results.items()):
+        for (rate, files, mid), style in zip(runs, ("-", "--", ":", "-.")):
+            rows = [r for r in csv.DictReader(open(files["contours.csv"]))]
+            times = sorted({float(r["time_s"]) for r in rows})
+            t = min(times, key=lambda x: abs(x - mid))
+            pts = [(float(r["x_mm"]), float(r["y_mm"])) for r in rows if abs(float(r["time_s"]) - t) < 1e-9]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "k" + style, label=f"contour at the vowel's middle, rate {rate}")
+            m = list(csv.DictReader(open(files["motion.csv"])))
+            ax.plot([float(r["TD_x_mm"]) for r in m], [float(r["TD_y_mm"]) for r in m], "C0" + style, lw=0.8, label=f"TD trajectory, rate {rate}")
+        ax.set_title(f"/{name}/"); ax.set_xlabel("x (mm, towards the lips)"); ax.set_ylabel("y (mm)")
+        ax.set_aspect("equal"); ax.grid(alpha=0.3); ax.legend(fontsize=7)
+    fig.tight_layout(); fig.savefig(os.path.join(out, "rate_study.svg"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--glossa", default=os.path.join(ROOT, "build", "tools", "glossa"))
+    ap.add_argument("--rates", default="1,1.8")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "rate_study"))
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    rates = [float(r) for r in a.rates.split(",")]
+    table, results = [], {}
+    for name, vowel in (("kak", "a"), ("kik", "i")):
+        results[name] = []
+        for rate in rates:
+            files = render(a.glossa, os.path.join(ROOT, "scores", "examples", f"{name}.score"), rate, a.out, f"{name}_rate{rate:g}")
+            v0, v1 = vowel_interval(files["TextGrid"], vowel)
+            q = 0.25 * (v1 - v0)
+            audio, exact = medians(files["audioformants.csv"], v0 + q, v1 - q), medians(files["areaformants.csv"], v0 + q, v1 - q)
+            td_tt = at(files["motion.csv"], 0.5 * (v0 + v1), ["TD_x_mm", "TD_y_mm", "TT_x_mm", "TT_y_mm"])
+            table.append([name, rate, round(1000 * (v1 - v0)), *[round(f) for f in audio], *[round(f) for f in exact], *[round(c, 2) for c in td_tt]])
+            results[name].append((rate, files, 0.5 * (v0 + v1)))
+    path = os.path.join(a.out, "rate_study.csv")
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["score", "rate", "vowel_ms", "F1_audio_hz", "F2_audio_hz", "F3_audio_hz", "F1_area_hz", "F2_area_hz", "F3_area_hz",
+                    "TD_x_mm", "TD_y_mm", "TT_x_mm", "TT_y_mm"])
+        w.writerows(table)
+    figure(results, a.out)
+    print(open(path).read(), end="")
+
+
+main()
