@@ -30,6 +30,7 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(NLopt REQUIRED)
 
 # Where the shared reference data lives (a sibling of the repository, see README).
 set(GLOSSA_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "glossa shared/ reference folder")

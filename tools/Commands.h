@@ -17,5 +17,6 @@ Runner addModelCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addCheckCommand(CLI::App& app);
+Runner addFitCommand(CLI::App& app);
 
 }  // namespace glossa::tools

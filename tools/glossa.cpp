@@ -6,6 +6,7 @@
 //   simulate   the FEM tongue under λ commands
 //   render     a phoneme score → speech (the main job)
 //   check      acoustic regression tests of rendered scores
+//   fit        a vowel's λ targets from formant targets (minimal effort)
 #include <iostream>
 #include <map>
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     add(addSimulateCommand);
     add(addRenderCommand);
     add(addCheckCommand);
+    add(addFitCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

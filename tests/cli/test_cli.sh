@@ -9,7 +9,7 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
 
-for sub in "" transfer tube formants model simulate render check; do
+for sub in "" transfer tube formants model simulate render check fit; do
   if "$G" $sub --help >"$T/help" 2>&1 && grep -q -i "usage" "$T/help"; then ok; else bad "glossa $sub --help"; fi
 done
 
@@ -193,6 +193,17 @@ printf '0 0.1 _\n0.1 0.2 x\n' >"$T/bad_in_suite.score"
 printf '[[case]]\nname = "good"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "k"\n  closure = true\n[[case]]\nname = "bad"\nscore = "bad_in_suite.score"\n  [[case.expect]]\n  segment = "a"\n  closure = true\n' >"$T/badscore.toml"
 "$G" check "$T/badscore.toml" >"$T/out" 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && grep -qE "^$T/bad_in_suite.score:2: " "$T/err" && [ ! -s "$T/out" ] && ok || bad "check: a bad score in the suite is found before any rendering: exit $rc '$(cat "$T/err")'"
+
+# fit: a (short) fit writes a [phoneme.V] entry that the target table reader and render accept,
+# and a report with the contract's quantities; a non-vowel is exit 2.
+"$G" fit a --F1 600 --F2 1200 --F3 2600 --muscles HG --no-lips --max-evaluations 3 -o "$T/fit_a.toml" --report "$T/fit_a.csv" 2>"$T/err" \
+  && grep -q '^\[phoneme.a\]$' "$T/fit_a.toml" && grep -q '^source = "glossa fit a --F1 600 --F2 1200 --F3 2600' "$T/fit_a.toml" \
+  && grep -q '^achieved_F1_hz,' "$T/fit_a.csv" && grep -q '^evaluations,3$' "$T/fit_a.csv" && ok || bad "fit: output '$(cat "$T/err")'"
+{ printf '[phoneme._]\nglottis = "silent"\n'; cat "$T/fit_a.toml"; } >"$T/fitted.toml"
+printf '0 0.1 _\n0.1 0.3 a\n0.3 0.4 _\n' >"$T/a.score"
+"$G" render "$T/a.score" --targets "$T/fitted.toml" -o "$T/fitted.wav" 2>"$T/err" && ok || bad "render with a fitted entry: $(cat "$T/err")"
+"$G" fit k --F1 600 --F2 1200 --F3 2600 >/dev/null 2>"$T/err"; rc=$?
+[ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && ok || bad "fit of a stop: exit $rc '$(cat "$T/err")'"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

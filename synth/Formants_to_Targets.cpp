@@ -1,0 +1,154 @@
+#include "glossa/synth/Formants_to_Targets.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <nlopt.hpp>
+
+#include "glossa/InputError.h"
+#include "glossa/biomech/TongueSimulation.h"
+#include "glossa/biomech/TongueSurface.h"
+#include "glossa/synth/VocalTract.h"
+
+namespace glossa::synth {
+
+namespace {
+
+constexpr double kFailedCost = 100;  // a candidate the tongue cannot reach or whose tract closes
+
+struct Evaluation {
+    double cost = kFailedCost, error = 0, effort = 0;
+    std::vector<acoustics::Formant> formants;
+    std::vector<Eigen::Vector2d> x;
+};
+
+// The parameter vector: one λ per fitted muscle (m), then lip height, width, length (m).
+class Problem {
+public:
+    Problem(const std::array<double, 3>& t, const scores::PhonemeTarget& start, const biomech::TongueModel& model,
+            const VowelFitSettings& s)
+        : t_(t), start_(start), model_(model), s_(s), tract_(model) {}
+
+    Evaluation evaluate(const std::vector<double>& p) const {
+        Evaluation e;
+        MotorCommands c;
+        c.muscles = s_.muscles;
+        c.time_s = {0, s_.ramp_s, s_.hold_s};
+        const std::vector<double> lam(p.begin(), p.begin() + s_.muscles.size());
+        c.offset_m = {std::vector<double>(lam.size(), 0.0), lam, lam};
+        std::vector<biomech::TongueFrame> frames;
+        try {
+            biomech::SimulationSettings ss;
+            ss.frame_s = s_.hold_s;  // only the final posture is needed
+            biomech::TongueSimulation sim(model_, ss);
+            frames = sim.run(c, 0, s_.hold_s);
+        } catch (const SimulationError&) {
+            return e;
+        }
+        const auto& f = frames.back();
+        acoustics::LipTube lips{start_.lip_length_m, start_.lip_height_m, start_.lip_width_m};
+        if (s_.fit_lips) lips = {p[lam.size() + 2], p[lam.size()], p[lam.size() + 1]};
+        const acoustics::AreaFunction af = acoustics::midSagittalToAreaFunction(tract_.grid(), tract_.outline(f.x), lips);
+        if (*std::min_element(af.area_m2.begin(), af.area_m2.end()) < 1e-7) return e;  // closed: not a vowel
+        e.formants = acoustics::areaFunctionFormants(af, acoustics::TractAcoustics{});
+        if (e.formants.size() < 3) return e;
+        for (int i = 0; i < 3; ++i) e.error += std::pow(std::log(e.formants[i].frequency_hz / t_[i]), 2);
+        for (size_t m = 0; m < model_.muscles.size(); ++m)
+            if (model_.muscles[m].max_force_n > 0) e.effort += f.muscle_force_n[m] / model_.muscles[m].max_force_n;
+        e.cost = e.error + s_.effort_weight * e.effort;
+        e.x = f.x;
+        return e;
+    }
+
+private:
+    std::array<double, 3> t_;
+    const scores::PhonemeTarget& start_;
+    const biomech::TongueModel& model_;
+    const VowelFitSettings& s_;
+    VocalTract tract_;
+};
+
+}  // namespace
+
+void VowelFitSettings::validate() const {
+    if (muscles.empty()) throw std::invalid_argument("fit: no muscles to fit");
+    if (!(lambda_min_m < lambda_max_m)) throw std::invalid_argument("fit: λ bounds must increase");
+    if (!(effort_weight >= 0) || max_evaluations < 1) throw std::invalid_argument("fit: effort weight ≥ 0, evaluations ≥ 1");
+    if (!(ramp_s > 0 && hold_s > ramp_s)) throw std::invalid_argument("fit: 0 < ramp < hold");
+}
+
+VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeTarget& start, const biomech::TongueModel& model,
+                  const VowelFitSettings& s, const std::function<void(int, double)>& progress) {
+    s.validate();
+    for (double t : target_hz)
+        if (!(t > 50 && t < 6000)) throw std::invalid_argument("fit: target formants must lie in 50–6000 Hz");
+    for (const auto& m : s.muscles)
+        if (!model.muscle(m)) throw std::invalid_argument("fit: the tongue model has no muscle '" + m + "'");
+    // 1. Start and bounds.
+    std::vector<double> p, lo, hi;
+    for (const auto& m : s.muscles) {
+        const auto it = start.lambda_offset_m.find(m);
+        p.push_back(std::clamp(it == start.lambda_offset_m.end() ? 0.0 : it->second, s.lambda_min_m, s.lambda_max_m));
+        lo.push_back(s.lambda_min_m);
+        hi.push_back(s.lambda_max_m);
+    }
+    if (s.fit_lips) {
+        p.insert(p.end(), {std::clamp(start.lip_height_m, 0.002, 0.025), std::clamp(start.lip_width_m, 0.008, 0.055),
+                           std::clamp(start.lip_length_m, 0.006, 0.025)});
+        lo.insert(lo.end(), {0.002, 0.008, 0.006});
+        hi.insert(hi.end(), {0.025, 0.055, 0.025});
+    }
+    // 2. BOBYQA on the cost; every evaluation is a tongue simulation.
+    const Problem problem(target_hz, start, model, s);
+    int n = 0;
+    Evaluation best;
+    std::vector<double> best_p = p;
+    auto objective = [&](const std::vector<double>& q) {
+        const Evaluation e = problem.evaluate(q);
+        ++n;
+        if (e.cost < best.cost) { best = e; best_p = q; }
+        if (progress) progress(n, best.cost);
+        return e.cost;
+    };
+    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(p.size()));
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    std::vector<double> step(p.size(), 0.004);  // 4 mm of λ; 4 mm of lip
+    opt.set_initial_step(step);
+    opt.set_maxeval(s.max_evaluations);
+    opt.set_xtol_abs(1e-4);
+    opt.set_min_objective(
+        [](const std::vector<double>& q, std::vector<double>&, void* data) {
+            return (*static_cast<decltype(objective)*>(data))(q);
+        },
+        &objective);
+    double value = 0;
+    try {
+        opt.optimize(p, value);
+    } catch (const nlopt::roundoff_limited&) {  // the best point so far stands
+    }
+    // 3. The result, from the best evaluation seen.
+    VowelFit r;
+    r.target = start;
+    r.target.lambda_offset_m.clear();
+    for (size_t m = 0; m < s.muscles.size(); ++m)
+        if (best_p[m] < -1e-4) r.target.lambda_offset_m[s.muscles[m]] = std::round(best_p[m] * 1e4) / 1e4;  // 0.1 mm
+    if (s.fit_lips) {
+        const size_t k = s.muscles.size();
+        r.target.lip_height_m = best_p[k];
+        r.target.lip_width_m = best_p[k + 1];
+        r.target.lip_length_m = best_p[k + 2];
+    }
+    r.formants = best.formants;
+    r.cost = best.cost;
+    r.formant_error = best.error;
+    r.effort = best.effort;
+    r.evaluations = n;
+    const biomech::TongueSurface surf = biomech::findTongueSurface(model.mesh);
+    for (int node : surf.contour)
+        if (!best.x.empty()) r.contour_m.push_back({best.x[node].x(), best.x[node].y()});
+    return r;
+}
+
+}  // namespace glossa::synth

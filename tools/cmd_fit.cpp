@@ -1,0 +1,123 @@
+// glossa fit VOWEL --F1 HZ --F2 HZ --F3 HZ [--start PHONEME] [--muscles LIST] [--effort W]
+//                  [--max-evaluations N] [-o TARGET.toml] [--report REPORT.csv]
+// A vowel's λ targets and lip tube from formant targets with minimal effort (Formants_to_Targets).
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+#include "Commands.h"
+#include "glossa/AtomicFile.h"
+#include "glossa/InputError.h"
+#include "glossa/scores/Score.h"
+#include "glossa/synth/Formants_to_Targets.h"
+
+namespace glossa::tools {
+
+namespace {
+
+struct FitOptions {
+    std::string vowel, start, muscles, output, report;
+    std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
+    double f1 = 0, f2 = 0, f3 = 0, effort = 0.001;
+    int max_evaluations = 200;
+    bool no_lips = false;
+};
+
+std::string tomlEntry(const std::string& vowel, const synth::VowelFit& r, const std::string& command) {
+    std::ostringstream o;
+    char buf[160];
+    o << "[phoneme." << (vowel == "@" ? "\"@\"" : vowel) << "]\n";
+    std::snprintf(buf, sizeof buf, "source = \"%s → %.0f/%.0f/%.0f Hz, effort %.3f\"\n", command.c_str(),
+                  r.formants.size() > 0 ? r.formants[0].frequency_hz : NAN, r.formants.size() > 1 ? r.formants[1].frequency_hz : NAN,
+                  r.formants.size() > 2 ? r.formants[2].frequency_hz : NAN, r.effort);
+    o << buf << "lambda_mm = {";
+    bool first = true;
+    for (const auto& [m, v] : r.target.lambda_offset_m) {
+        std::snprintf(buf, sizeof buf, "%s %s = %.1f", first ? "" : ",", m.c_str(), v * 1e3);
+        o << buf;
+        first = false;
+    }
+    std::snprintf(buf, sizeof buf, " }\nlip_height_mm = %.1f\nlip_width_mm = %.1f\nlip_length_mm = %.1f\n", r.target.lip_height_m * 1e3,
+                  r.target.lip_width_m * 1e3, r.target.lip_length_m * 1e3);
+    o << buf;
+    return o.str();
+}
+
+std::string reportCsv(const std::array<double, 3>& t, const synth::VowelFit& r) {
+    std::ostringstream o;
+    char buf[120];
+    o << "quantity,value\n";
+    for (int i = 0; i < 3; ++i) {
+        std::snprintf(buf, sizeof buf, "target_F%d_hz,%.1f\nachieved_F%d_hz,%.1f\n", i + 1, t[i], i + 1,
+                      r.formants.size() > static_cast<size_t>(i) ? r.formants[i].frequency_hz : NAN);
+        o << buf;
+    }
+    std::snprintf(buf, sizeof buf, "formant_error,%.6f\neffort,%.4f\ncost,%.6f\nevaluations,%d\n", r.formant_error, r.effort, r.cost,
+                  r.evaluations);
+    o << buf;
+    for (size_t k = 0; k < r.contour_m.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "contour_%zu_x_mm,%.3f\ncontour_%zu_y_mm,%.3f\n", k, r.contour_m[k][0] * 1e3, k, r.contour_m[k][1] * 1e3);
+        o << buf;
+    }
+    return o.str();
+}
+
+}  // namespace
+
+Runner addFitCommand(CLI::App& app) {
+    auto opt = std::make_shared<FitOptions>();
+    CLI::App* sub = app.add_subcommand("fit", "Find a vowel's λ targets and lips from formant targets with minimal effort (Perrier & Ma 2008)");
+    sub->add_option("VOWEL", opt->vowel, "the vowel (X-SAMPA or IPA)")->required();
+    sub->add_option("--F1", opt->f1, "target F1, Hz")->required()->check(CLI::Range(100.0, 1500.0));
+    sub->add_option("--F2", opt->f2, "target F2, Hz")->required()->check(CLI::Range(400.0, 3500.0));
+    sub->add_option("--F3", opt->f3, "target F3, Hz")->required()->check(CLI::Range(1200.0, 4500.0));
+    sub->add_option("--start", opt->start, "start from this phoneme's entry in the target table (default: the vowel's own)");
+    sub->add_option("--muscles", opt->muscles, "muscles to fit, comma-separated (default GGP,GGM,GGA,STY,HG,IL,SL,VERT)");
+    sub->add_option("--effort", opt->effort, "weight w of the effort term")->capture_default_str()->check(CLI::Range(0.0, 10.0));
+    sub->add_option("--max-evaluations", opt->max_evaluations, "tongue simulations at most")->capture_default_str()->check(CLI::Range(1, 5000));
+    sub->add_flag("--no-lips", opt->no_lips, "keep the start's lip tube");
+    sub->add_option("-o,--output", opt->output, "write the fitted [phoneme.V] entry (TOML; default: standard output)");
+    sub->add_option("--report", opt->report, "fit report CSV: targets, achieved formants, effort, evaluations, tongue contour");
+    sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
+    sub->add_option("--targets", opt->targets, "phoneme target table with the start (TOML)")->capture_default_str();
+    sub->footer("Cost = Σ ln²(F_i/T_i) + w·Σ F_m/F_max,m over F1–F3 of the posture held 0.35 s after a 0.1 s ramp.");
+    return [opt]() {
+        const std::string vowel = scores::canonicalPhoneme(opt->vowel);
+        if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g") throw InputError("VOWEL", 0, "'" + opt->vowel + "' is not a vowel");
+        const scores::TargetTable table = scores::readTargetTable(opt->targets);
+        const std::string from = opt->start.empty() ? vowel : scores::canonicalPhoneme(opt->start);
+        if (!table.phonemes.count(from)) throw InputError(opt->targets, 0, "no entry '" + from + "' to start from");
+        const biomech::TongueModel model = biomech::readTongueModel(opt->model);
+        synth::VowelFitSettings s;
+        if (!opt->muscles.empty()) {
+            s.muscles.clear();
+            std::stringstream ss(opt->muscles);
+            for (std::string m; std::getline(ss, m, ',');)
+                if (!model.muscle(m)) throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
+                else s.muscles.push_back(m);
+        }
+        s.effort_weight = opt->effort;
+        s.max_evaluations = opt->max_evaluations;
+        s.fit_lips = !opt->no_lips;
+        const std::array<double, 3> t{opt->f1, opt->f2, opt->f3};
+        const bool tty = ::isatty(2);
+        const synth::VowelFit r = synth::fitVowel(t, table.at(from), model, s, [&](int n, double cost) {
+            if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
+        });
+        if (tty) std::fprintf(stderr, "\n");
+        if (r.formants.size() < 3) throw SimulationError("fit: no candidate gave an open vowel tract");
+        char cmd[200];
+        std::snprintf(cmd, sizeof cmd, "glossa fit %s --F1 %.0f --F2 %.0f --F3 %.0f --effort %g", vowel.c_str(), t[0], t[1], t[2], s.effort_weight);
+        const std::string entry = tomlEntry(vowel, r, cmd);
+        if (!opt->report.empty()) writeTextFileAtomically(opt->report, reportCsv(t, r));
+        if (opt->output.empty()) std::fwrite(entry.data(), 1, entry.size(), stdout);
+        else writeTextFileAtomically(opt->output, entry);
+        std::fprintf(stderr, "fit: %.0f/%.0f/%.0f Hz for %.0f/%.0f/%.0f, effort %.3f, %d simulations\n", r.formants[0].frequency_hz,
+                     r.formants[1].frequency_hz, r.formants[2].frequency_hz, t[0], t[1], t[2], r.effort, r.evaluations);
+        return static_cast<int>(kOk);
+    };
+}
+
+}  // namespace glossa::tools
