@@ -12,6 +12,6 @@ if [ "${GLOSSA_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON -DGLOSSA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   # Under the sanitizers (≈ 10× slower) the long simulations (muscles, fits, Praat comparisons of
-  # renders, the regression suite) are left to the Release pass.
-  (cd build-asan && ctest --output-on-failure -j"$jobs" -E "PraatAgreement|TongueMuscles|AgainstPraat|KnownVowels|VowelFit|KvkPraat|acoustic_regression_suite")
+  # renders, the regression suite, the CLI contracts that render) are left to the Release pass.
+  (cd build-asan && GLOSSA_CLI_QUICK=1 ctest --output-on-failure -j"$jobs" -E "PraatAgreement|TongueMuscles|AgainstPraat|KnownVowels|VowelFit|KvkPraat|acoustic_regression_suite")
 fi

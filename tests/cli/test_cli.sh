@@ -123,6 +123,9 @@ printf 'time_s,HG,SL\n0,0,0\n0.01,-100,-100\n0.2,-100,-100\n' >"$T/extreme.csv";
 
 # render: the main job on a shipped score; every output's contract; bit-identical reruns.
 K=$(dirname "$0")/../../scores/examples/kak.score
+# GLOSSA_CLI_QUICK=1 (the sanitizer pass) skips the contracts that render: the pipeline itself
+# is sanitized by test_synth there.
+if [ "${GLOSSA_CLI_QUICK:-0}" != 1 ]; then
 "$G" render "$K" -o "$T/kak.wav" --formants "$T/kak_f.csv" --areas "$T/kak_a.csv" --motion "$T/kak_m.csv" \
      --textgrid "$T/kak.TextGrid" 2>"$T/err" && ok || bad "render kak: $(cat "$T/err")"
 if command -v soxi >/dev/null; then
@@ -142,6 +145,7 @@ cmp -s "$T/kak.wav" "$T/kak2.wav" && cmp -s "$T/kak_f.csv" "$T/kak2_f.csv" && cm
 "$G" render "$K" -o "$T/fast.wav" --rate 2 --textgrid "$T/fast.TextGrid" && grep -q "^xmax = 0.325$" "$T/fast.TextGrid" && ok || bad "render --rate 2 halves the timing"
 # A TextGrid score renders like the text score it came from.
 "$G" render "$T/kak.TextGrid" -o "$T/from_tg.wav" && cmp -s "$T/kak.wav" "$T/from_tg.wav" && ok || bad "render reads its own TextGrid"
+fi
 # Bad scores and target tables: FILE:LINE, exit 2, no output at all.
 check_bad_score() {  # name line content [extra options]; the error names the score, or bad.toml with --targets
   local name=$1 line=$2 content=$3; shift 3
@@ -167,6 +171,7 @@ check_bad_score no_target 2 "0 0.1 _\n0.1 0.3 a\n" --targets "$T/bad.toml"
 # check: a true suite passes (exit 0), a false expectation fails naming its case (exit 1),
 # JUnit XML on request, a bad suite is FILE:LINE with exit 2 and no output.
 cp "$K" "$T/kak.score"
+if [ "${GLOSSA_CLI_QUICK:-0}" != 1 ]; then
 printf '[[case]]\nname = "kak ok"\nscore = "kak.score"\n  [[case.expect]]\n  segment = "a"\n  F1_hz = [500, 900]\n  source = "area"\n  [[case.expect]]\n  segment = "k"\n  closure = true\n' >"$T/true.toml"
 "$G" check "$T/true.toml" --junit "$T/j.xml" >"$T/out" 2>&1; rc=$?
 [ $rc -eq 0 ] && grep -q "^2 passed, 0 failed$" "$T/out" && grep -q "^PASS kak ok: a F1_hz (area) = [0-9]*, expected \[500, 900\]$" "$T/out" \
@@ -175,6 +180,7 @@ printf '[[case]]\nname = "kak wrong"\nscore = "kak.score"\n  [[case.expect]]\n  
 "$G" check "$T/false.toml" --junit "$T/jf.xml" >"$T/out" 2>&1; rc=$?
 [ $rc -eq 1 ] && grep -q "^FAIL kak wrong: a F1_hz (audio)" "$T/out" && grep -q "^FAIL kak wrong: a closure = false, expected true$" "$T/out" \
   && grep -q "^0 passed, 2 failed$" "$T/out" && grep -q '<failure message="measured' "$T/jf.xml" && ok || bad "check: a false suite: exit $rc '$(cat "$T/out")'"
+fi
 check_bad_suite() {  # name line content
   local name=$1 line=$2; printf "%b" "$3" >"$T/$name.toml"; rm -f "$T/jb.xml"
   "$G" check "$T/$name.toml" --junit "$T/jb.xml" >"$T/out" 2>"$T/err"; local rc=$?
@@ -196,12 +202,14 @@ printf '[[case]]\nname = "good"\nscore = "kak.score"\n  [[case.expect]]\n  segme
 
 # fit: a (short) fit writes a [phoneme.V] entry that the target table reader and render accept,
 # and a report with the contract's quantities; a non-vowel is exit 2.
+if [ "${GLOSSA_CLI_QUICK:-0}" != 1 ]; then
 "$G" fit a --F1 600 --F2 1200 --F3 2600 --muscles HG --no-lips --max-evaluations 3 -o "$T/fit_a.toml" --report "$T/fit_a.csv" 2>"$T/err" \
   && grep -q '^\[phoneme.a\]$' "$T/fit_a.toml" && grep -q '^source = "glossa fit a --F1 600 --F2 1200 --F3 2600' "$T/fit_a.toml" \
   && grep -q '^achieved_F1_hz,' "$T/fit_a.csv" && grep -q '^evaluations,3$' "$T/fit_a.csv" && ok || bad "fit: output '$(cat "$T/err")'"
 { printf '[phoneme._]\nglottis = "silent"\n'; cat "$T/fit_a.toml"; } >"$T/fitted.toml"
 printf '0 0.1 _\n0.1 0.3 a\n0.3 0.4 _\n' >"$T/a.score"
 "$G" render "$T/a.score" --targets "$T/fitted.toml" -o "$T/fitted.wav" 2>"$T/err" && ok || bad "render with a fitted entry: $(cat "$T/err")"
+fi
 "$G" fit k --F1 600 --F2 1200 --F3 2600 >/dev/null 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && ok || bad "fit of a stop: exit $rc '$(cat "$T/err")'"
 
