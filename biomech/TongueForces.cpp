@@ -5,19 +5,15 @@
 #include <map>
 #include <stdexcept>
 
+#include "glossa/biomech/TongueSurface.h"
+
 namespace glossa::biomech {
 namespace {
 
 // Nodes on the mesh boundary (edges that belong to one element only).
 std::vector<int> boundaryNodes(const Mesh& mesh) {
-    std::map<std::pair<int, int>, int> count;
-    for (const auto& q : mesh.quads)
-        for (int k = 0; k < 4; ++k) ++count[std::minmax(q[k], q[(k + 1) % 4])];
     std::vector<int> nodes;
-    for (const auto& [edge, n] : count)
-        if (n == 1) { nodes.push_back(edge.first); nodes.push_back(edge.second); }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    for (const auto& [n, nb] : boundaryNeighbours(mesh)) nodes.push_back(n);  // sorted: map keys
     return nodes;
 }
 

@@ -6,14 +6,19 @@
 
 namespace glossa::biomech {
 
-TongueSurface findTongueSurface(const Mesh& mesh) {
-    const auto& X = mesh.nodes_m;
+std::map<int, std::vector<int>> boundaryNeighbours(const Mesh& mesh) {
     std::map<std::pair<int, int>, int> count;
     for (const auto& q : mesh.quads)
         for (int k = 0; k < 4; ++k) ++count[std::minmax(q[k], q[(k + 1) % 4])];
     std::map<int, std::vector<int>> next;
     for (const auto& [e, n] : count)
         if (n == 1) { next[e.first].push_back(e.second); next[e.second].push_back(e.first); }
+    return next;
+}
+
+TongueSurface findTongueSurface(const Mesh& mesh) {
+    const auto& X = mesh.nodes_m;
+    auto next = boundaryNeighbours(mesh);
     if (next.empty()) throw std::invalid_argument("mesh has no boundary");
     int root = next.begin()->first, tip = root, top = root;
     for (const auto& [n, nb] : next) {

@@ -1,7 +1,6 @@
 #include "glossa/synth/VocalTract.h"
 
 #include <cmath>
-#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -22,12 +21,7 @@ const biomech::Wall& named(const std::vector<biomech::Wall>& walls, const std::s
 // The tongue's boundary nodes below its root node (most posterior): the root's other boundary
 // neighbour, and on while each next node is at least 1 mm lower (the face towards the pharynx).
 std::vector<int> posteriorBase(const biomech::Mesh& mesh, const biomech::TongueSurface& s) {
-    std::map<int, std::vector<int>> next;
-    std::map<std::pair<int, int>, int> count;
-    for (const auto& q : mesh.quads)
-        for (int k = 0; k < 4; ++k) ++count[std::minmax(q[k], q[(k + 1) % 4])];
-    for (const auto& [e, n] : count)
-        if (n == 1) { next[e.first].push_back(e.second); next[e.second].push_back(e.first); }
+    auto next = biomech::boundaryNeighbours(mesh);
     std::vector<int> down{s.contour[0]};
     int prev = s.contour[1];
     for (;;) {

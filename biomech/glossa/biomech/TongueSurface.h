@@ -5,6 +5,7 @@
 // nodes nearest 20 mm and 40 mm of arc length behind the tip; TR = the root node.
 #pragma once
 #include <array>
+#include <map>
 #include <vector>
 
 #include "glossa/biomech/Mesh.h"
@@ -18,5 +19,9 @@ struct TongueSurface {
 };
 
 TongueSurface findTongueSurface(const Mesh& mesh);
+
+// The mesh's boundary as adjacency: for every boundary node, its two neighbours along the
+// boundary (edges that belong to one quadrilateral only).
+std::map<int, std::vector<int>> boundaryNeighbours(const Mesh& mesh);
 
 }  // namespace glossa::biomech
