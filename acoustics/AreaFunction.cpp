@@ -1,12 +1,17 @@
 #include "glossa/acoustics/AreaFunction.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace glossa::acoustics {
 
 double AreaFunction::totalLength_m() const {
     return std::accumulate(length_m.begin(), length_m.end(), 0.0);
+}
+
+double AreaFunction::minArea_m2() const {
+    return area_m2.empty() ? std::numeric_limits<double>::infinity() : *std::min_element(area_m2.begin(), area_m2.end());
 }
 
 AreaFunction AreaFunction::uniform(int sections, double section_length_m, double area_m2) {

@@ -106,6 +106,12 @@ TargetTable parseTargetTable(const std::string& text, const std::string& name) {
     return table;
 }
 
+void requireTargets(const Score& score, const TargetTable& table) {
+    for (const auto& seg : score.segments)
+        if (!table.phonemes.count(seg.phoneme))
+            throw InputError(score.file, seg.line, "no target for phoneme '" + seg.phoneme + "' in " + table.file);
+}
+
 TargetTable readTargetTable(const std::string& path) { return parseTargetTable(readTextFile(path), path); }
 
 std::string defaultTargetTablePath() { return GLOSSA_SCORES_DATA_DIR "/targets.toml"; }

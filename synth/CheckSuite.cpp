@@ -90,16 +90,13 @@ CheckCase readCase(const toml::table& t, const std::string& file) {
     return c;
 }
 
-// The middle halves of the segments an expectation names.
-std::vector<std::pair<double, double>> windows(const Speech& sp, const Expectation& e) {
-    std::vector<std::pair<double, double>> w;
+// The segments an expectation names: every occurrence, or the one it picks (1-based).
+std::vector<scores::Segment> selected(const Speech& sp, const Expectation& e) {
+    std::vector<scores::Segment> out;
     int k = 0;
     for (const auto& s : sp.articulation.segments)
-        if (s.phoneme == e.segment && (e.occurrence == 0 || ++k == e.occurrence)) {
-            const double q = 0.25 * (s.end_s - s.start_s);
-            w.push_back({s.start_s + q, s.end_s - q});
-        }
-    return w;
+        if (s.phoneme == e.segment && (e.occurrence == 0 || ++k == e.occurrence)) out.push_back(s);
+    return out;
 }
 
 double median(std::vector<double> v) {
@@ -110,10 +107,7 @@ double median(std::vector<double> v) {
 
 bool occluded(const Speech& sp, double t0, double t1, double threshold_m2) {
     for (size_t k = 0; k < sp.areas.time_s.size(); ++k)
-        if (sp.areas.time_s[k] >= t0 && sp.areas.time_s[k] <= t1) {
-            const auto& a = sp.areas.frames[k].area_m2;
-            if (*std::min_element(a.begin(), a.end()) < threshold_m2) return true;
-        }
+        if (sp.areas.time_s[k] >= t0 && sp.areas.time_s[k] <= t1 && sp.areas.frames[k].minArea_m2() < threshold_m2) return true;
     return false;
 }
 
@@ -150,12 +144,9 @@ CheckSuite readCheckSuite(const std::string& path) {
     return s;
 }
 
-std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::TargetTable& targets, const biomech::TongueModel& model) {
+std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score, const scores::TargetTable& targets,
+                                      const biomech::TongueModel& model) {
     const auto t_start = std::chrono::steady_clock::now();
-    const scores::Score score = scores::readScore(c.score);
-    for (const auto& seg : score.segments)
-        if (!targets.phonemes.count(seg.phoneme))
-            throw InputError(c.score, seg.line, "no target for phoneme '" + seg.phoneme + "' in " + targets.file);
     SpeechSettings s;
     s.articulation.rate = c.rate;
     s.formants = std::any_of(c.expect.begin(), c.expect.end(), [](const Expectation& e) { return e.source == "area" && !e.formants.empty(); });
@@ -166,7 +157,12 @@ std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::TargetTa
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     std::vector<CheckResult> out;
     for (const Expectation& e : c.expect) {
-        const auto w = windows(sp, e);
+        const auto segs = selected(sp, e);
+        std::vector<std::pair<double, double>> w;  // their middle halves
+        for (const auto& sg : segs) {
+            const double q = 0.25 * (sg.end_s - sg.start_s);
+            w.push_back({sg.start_s + q, sg.end_s - q});
+        }
         std::string where = e.segment;
         if (e.occurrence) where.append(" #").append(std::to_string(e.occurrence));
         for (const auto& r : e.formants) {
@@ -188,12 +184,9 @@ std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::TargetTa
             out.push_back({c.name, what, m >= r.lo && m <= r.hi, m, std::isfinite(m) ? fmt(m) : "none", range(r.lo, r.hi), 0});
         }
         if (e.closure >= 0) {
-            bool all = !w.empty();
-            const auto& segs = sp.articulation.segments;
-            int k = 0;
+            bool all = !segs.empty();
             for (const auto& sg : segs)
-                if (sg.phoneme == e.segment && (e.occurrence == 0 || ++k == e.occurrence))
-                    all = all && occluded(sp, sg.start_s, sg.end_s, s.render.noise.occlusion_area_m2) == (e.closure == 1);
+                all = all && occluded(sp, sg.start_s, sg.end_s, s.render.noise.occlusion_area_m2) == (e.closure == 1);
             const bool found = all == (e.closure == 1);
             out.push_back({c.name, where + " closure", all, found ? 1.0 : 0.0, found ? "true" : "false", e.closure ? "true" : "false", 0});
         }

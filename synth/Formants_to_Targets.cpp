@@ -7,6 +7,7 @@
 #include <nlopt.hpp>
 
 #include "glossa/InputError.h"
+#include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/biomech/TongueSurface.h"
 #include "glossa/synth/VocalTract.h"
@@ -49,8 +50,8 @@ public:
         const auto& f = frames.back();
         acoustics::LipTube lips{start_.lip_length_m, start_.lip_height_m, start_.lip_width_m};
         if (s_.fit_lips) lips = {p[lam.size() + 2], p[lam.size()], p[lam.size() + 1]};
-        const acoustics::AreaFunction af = acoustics::midSagittalToAreaFunction(tract_.grid(), tract_.outline(f.x), lips);
-        if (*std::min_element(af.area_m2.begin(), af.area_m2.end()) < 1e-7) return e;  // closed: not a vowel
+        const acoustics::AreaFunction af = tract_.areaFunction(f.x, lips);
+        if (af.minArea_m2() < acoustics::NoiseSettings{}.occlusion_area_m2) return e;  // closed: not a vowel
         e.formants = acoustics::areaFunctionFormants(af, acoustics::TractAcoustics{});
         if (e.formants.size() < 3) return e;
         for (int i = 0; i < 3; ++i) e.error += std::pow(std::log(e.formants[i].frequency_hz / t_[i]), 2);

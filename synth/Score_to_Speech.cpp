@@ -66,7 +66,7 @@ Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targ
         const scores::LipPoint lp = a.lipsAt(f.time_s);
         const acoustics::LipTube lips{lp.length_m, lp.height_m, lp.width_m};
         sp.areas.time_s.push_back(f.time_s);
-        sp.areas.frames.push_back(acoustics::midSagittalToAreaFunction(tract.grid(), tract.outline(f.x), lips));
+        sp.areas.frames.push_back(tract.areaFunction(f.x, lips));
         report("areas", double(k + 1) / sp.frames.size());
     }
     sp.areas_s = lap();

@@ -7,7 +7,6 @@
 
 #include "Commands.h"
 #include "glossa/AtomicFile.h"
-#include "glossa/InputError.h"
 #include "glossa/scores/Score.h"
 #include "glossa/biomech/TongueModel.h"
 #include "glossa/scores/PhonemeTargets.h"
@@ -39,18 +38,18 @@ Runner addCheckCommand(CLI::App& app) {
         const synth::CheckSuite suite = synth::readCheckSuite(opt->suite);
         const scores::TargetTable targets = scores::readTargetTable(opt->targets);
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
+        std::vector<scores::Score> scores_of_cases;
         for (const auto& c : suite.cases) {
-            const scores::Score score = scores::readScore(c.score);
-            for (const auto& seg : score.segments)
-                if (!targets.phonemes.count(seg.phoneme))
-                    throw InputError(c.score, seg.line, "no target for phoneme '" + seg.phoneme + "' in " + opt->targets);
+            scores_of_cases.push_back(scores::readScore(c.score));
+            scores::requireTargets(scores_of_cases.back(), targets);
         }
         // 2. Each case rendered and measured.
         std::vector<synth::CheckResult> all;
         int passed = 0, failed = 0;
-        for (const auto& c : suite.cases) {
+        for (size_t i = 0; i < suite.cases.size(); ++i) {
+            const auto& c = suite.cases[i];
             if (::isatty(2)) std::fprintf(stderr, "check: rendering '%s'…\r", c.name.c_str());
-            for (const auto& r : synth::runCheckCase(c, targets, model)) {
+            for (const auto& r : synth::runCheckCase(c, scores_of_cases[i], targets, model)) {
                 std::printf("%s %s: %s = %s, expected %s\n", r.pass ? "PASS" : "FAIL", r.case_name.c_str(), r.what.c_str(),
                             r.measured_text.c_str(), r.expected.c_str());
                 (r.pass ? passed : failed)++;

@@ -53,8 +53,7 @@ acoustics::FormantTrack formantTrack(const synth::Speech& sp, const synth::Speec
         acoustics::FormantFrame f;
         f.time_s = sp.areas.time_s[k];
         f.intensity_db = intensityDb(sp.sound, f.time_s);
-        const auto& a = sp.areas.frames[k].area_m2;
-        if (*std::min_element(a.begin(), a.end()) >= s.render.noise.occlusion_area_m2) f.formants = sp.formants[k];
+        if (sp.areas.frames[k].minArea_m2() >= s.render.noise.occlusion_area_m2) f.formants = sp.formants[k];
         tr.frames.push_back(f);
     }
     return tr;
@@ -88,9 +87,7 @@ Runner addRenderCommand(CLI::App& app) {
         // 1. Inputs: score, targets, model (any problem is a FILE:LINE error, exit 2).
         const scores::Score score = scores::readScore(opt->score);
         const scores::TargetTable targets = scores::readTargetTable(opt->targets);
-        for (const auto& seg : score.segments)
-            if (!targets.phonemes.count(seg.phoneme))
-                throw InputError(opt->score, seg.line, "no target for phoneme '" + seg.phoneme + "' in " + opt->targets);
+        scores::requireTargets(score, targets);
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
         // 2. Settings.
         synth::SpeechSettings s;

@@ -15,6 +15,7 @@ struct AreaFunction {
     int sections() const { return static_cast<int>(length_m.size()); }
     double totalLength_m() const;
     double lipArea_m2() const { return area_m2.empty() ? 0.0 : area_m2.back(); }
+    double minArea_m2() const;  // the narrowest section (0 when closed; +∞ when empty)
 
     // A uniform tube (tests, examples).
     static AreaFunction uniform(int sections, double section_length_m, double area_m2);

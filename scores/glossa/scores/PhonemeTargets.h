@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "glossa/scores/Score.h"
+
 namespace glossa::scores {
 
 enum class Glottis { voiced, voiceless, silent };
@@ -41,6 +43,10 @@ struct TargetTable {
 // X-SAMPA; `_` (silence) must be present.
 TargetTable readTargetTable(const std::string& path);
 TargetTable parseTargetTable(const std::string& text, const std::string& name);
+
+// Every phoneme of the score has a target in the table, else an InputError at the score's
+// FILE:LINE naming the table.
+void requireTargets(const Score& score, const TargetTable& table);
 
 // glossa's own table (scores/data/targets.toml).
 std::string defaultTargetTablePath();

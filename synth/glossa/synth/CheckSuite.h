@@ -49,14 +49,15 @@ struct CheckResult {
 
 }  // namespace glossa::synth
 
-namespace glossa::scores { struct TargetTable; }
+namespace glossa::scores { struct TargetTable; struct Score; }
 namespace glossa::biomech { struct TongueModel; }
 
 namespace glossa::synth {
 
-// Renders the case (the default pipeline, the case's rate) and measures every expectation.
-// A bad score is an InputError at its FILE:LINE; a failed simulation a SimulationError.
-std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::TargetTable& targets,
+// Renders the case's score (read and checked against the targets by the caller: the default
+// pipeline, the case's rate) and measures every expectation. A failed simulation is a
+// SimulationError.
+std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score, const scores::TargetTable& targets,
                                       const biomech::TongueModel& model);
 
 // JUnit XML (one testsuite, one testcase per expectation) for CI dashboards.
