@@ -14,17 +14,8 @@ struct Ramps {
     std::vector<double> t;
     std::vector<std::vector<double>> v;
 
-    std::vector<double> at(double time) const {
-        if (time <= t.front()) return v.front();
-        if (time >= t.back()) return v.back();
-        const size_t i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()) - 1;
-        const double w = (time - t[i]) / (t[i + 1] - t[i]);
-        std::vector<double> out(v[i].size());
-        for (size_t k = 0; k < out.size(); ++k) out[k] = (1 - w) * v[i][k] + w * v[i + 1][k];
-        return out;
-    }
     void rampTo(double start, double duration, const std::vector<double>& target) {
-        const std::vector<double> from = at(start);
+        const std::vector<double> from = interpolateRows(t, v, start);
         while (!t.empty() && t.back() >= start - 1e-12) { t.pop_back(); v.pop_back(); }
         t.push_back(start); v.push_back(from);
         t.push_back(start + duration); v.push_back(target);

@@ -9,6 +9,18 @@
 
 namespace glossa {
 
+// Rows of values at strictly increasing times, linear between them and held outside: the value
+// at time t (rows non-empty).
+inline std::vector<double> interpolateRows(const std::vector<double>& time_s, const std::vector<std::vector<double>>& rows, double t) {
+    if (t <= time_s.front()) return rows.front();
+    if (t >= time_s.back()) return rows.back();
+    const size_t i = static_cast<size_t>(std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin()) - 1;
+    const double w = (t - time_s[i]) / (time_s[i + 1] - time_s[i]);
+    std::vector<double> out(rows[i].size());
+    for (size_t k = 0; k < out.size(); ++k) out[k] = (1 - w) * rows[i][k] + w * rows[i + 1][k];
+    return out;
+}
+
 struct MotorCommands {
     std::vector<std::string> muscles;               // names, e.g. "GGP"
     std::vector<double> time_s;                     // strictly increasing
@@ -16,14 +28,7 @@ struct MotorCommands {
 
     // The offsets at time t, in the order of `muscles`.
     std::vector<double> at(double t) const {
-        std::vector<double> out(muscles.size(), 0.0);
-        if (time_s.empty()) return out;
-        if (t <= time_s.front()) return offset_m.front();
-        if (t >= time_s.back()) return offset_m.back();
-        const size_t i = static_cast<size_t>(std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin()) - 1;
-        const double w = (t - time_s[i]) / (time_s[i + 1] - time_s[i]);
-        for (size_t m = 0; m < out.size(); ++m) out[m] = (1 - w) * offset_m[i][m] + w * offset_m[i + 1][m];
-        return out;
+        return time_s.empty() ? std::vector<double>(muscles.size(), 0.0) : interpolateRows(time_s, offset_m, t);
     }
 };
 
