@@ -47,10 +47,6 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
     for (int c = 0; c < fp.outerSize(); ++c)
         for (SparseMatrix::InnerIterator it(fp, c); it; ++it) fem_slot_.push_back(sparseSlot(pattern_, it.row(), it.col()));
     for (int d = 0; d < body_.dofs(); ++d) diag_slot_.push_back(sparseSlot(pattern_, d, d));
-    for (int c = 0; c < pattern_.outerSize(); ++c)
-        for (SparseMatrix::InnerIterator it(pattern_, c); it; ++it)
-            if ((fixed_[it.row()] || fixed_[it.col()]) && it.row() != it.col())
-                dirichlet_off_.push_back(sparseSlot(pattern_, it.row(), it.col()));
     // K₀ for stiffness-proportional damping, in the joint pattern.
     Vector f;
     body_.internalForces(body_.referencePositions(), f, &kint_);
@@ -165,9 +161,7 @@ bool TongueSimulation::bdfResidual(const State& s0, const Bdf& c, const std::vec
     const double* kv = kv_.valuePtr();
     for (int k = 0; k < jac_.nonZeros(); ++k) J[k] = -kx[k] - c.a0 * kv[k];
     for (int d = 0; d < body_.dofs(); ++d) J[diag_slot_[d]] += mass_[d] * c.a0 * c.a0;
-    for (int k : dirichlet_off_) J[k] = 0;
-    for (int d = 0; d < body_.dofs(); ++d)
-        if (fixed_[d]) J[diag_slot_[d]] = 1;
+    // (rows and columns of fixed dofs are left as they are: factorise() keeps the free dofs only)
     ++stats_.factorizations;
     factorise(low_rank, c.a0);
     newton_a0_ = c.a0;

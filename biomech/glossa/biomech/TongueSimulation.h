@@ -92,7 +92,6 @@ private:
     SparseMatrix pattern_, damping_k_;  // K₀ in the joint pattern
     std::vector<int> fem_slot_;          // FEM tangent value k → joint pattern value index
     std::vector<int> diag_slot_;         // per dof: its diagonal entry
-    std::vector<int> dirichlet_off_;     // entries zeroed for fixed dofs (off-diagonal)
     SparseMatrix kint_, kx_, kv_, jac_;  // work matrices (fixed patterns)
     // Newton's matrix on the free dofs, in single precision: the corrections only need to point
     // the right way (the residual is double; Newton refines), and its LU is twice as fast.
