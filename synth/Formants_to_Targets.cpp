@@ -29,9 +29,9 @@ class Problem {
 public:
     Problem(const std::array<double, 3>& t, const scores::PhonemeTarget& start, const biomech::TongueModel& model,
             const VowelFitSettings& s)
-        : t_(t), start_(start), model_(model), s_(s), tract_(model) {}
+        : t_(t), start_(start), model_(model), s_(s), tract_(model), sim_(model, settings(s)) {}
 
-    Evaluation evaluate(const std::vector<double>& p) const {
+    Evaluation evaluate(const std::vector<double>& p) {
         Evaluation e;
         MotorCommands c;
         c.muscles = s_.muscles;
@@ -40,10 +40,7 @@ public:
         c.offset_m = {std::vector<double>(lam.size(), 0.0), lam, lam};
         std::vector<biomech::TongueFrame> frames;
         try {
-            biomech::SimulationSettings ss;
-            ss.frame_s = s_.hold_s;  // only the final posture is needed
-            biomech::TongueSimulation sim(model_, ss);
-            frames = sim.run(c, 0, s_.hold_s);
+            frames = sim_.run(c, 0, s_.hold_s);  // every run starts from rest
         } catch (const SimulationError&) {
             return e;
         }
@@ -68,6 +65,13 @@ private:
     const biomech::TongueModel& model_;
     const VowelFitSettings& s_;
     VocalTract tract_;
+    biomech::TongueSimulation sim_;
+
+    static biomech::SimulationSettings settings(const VowelFitSettings& s) {
+        biomech::SimulationSettings ss;
+        ss.frame_s = s.hold_s;  // only the final posture is needed
+        return ss;
+    }
 };
 
 }  // namespace
@@ -101,7 +105,7 @@ VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeT
         hi.insert(hi.end(), {0.025, 0.055, 0.025});
     }
     // 2. BOBYQA on the cost; every evaluation is a tongue simulation.
-    const Problem problem(target_hz, start, model, s);
+    Problem problem(target_hz, start, model, s);
     int n = 0;
     Evaluation best;
     std::vector<double> best_p = p;
