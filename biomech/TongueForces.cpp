@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <map>
 #include <stdexcept>
 
@@ -72,8 +73,15 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
                     terms.push_back({fd.point_local[i][k], pos(fd.point_local[i][k]), -fd.points[i].w[k]});
                 fd.segment_terms.push_back(std::move(terms));
             }
+            if (fd.dofs.size() > size_t{kMaxFiberDofs} || fd.points.size() > size_t{kMaxFiberPoints})
+                throw std::invalid_argument("tongue model: muscle " + model.muscles[m].name + " has a fibre longer than glossa's limits (" +
+                                            std::to_string(kMaxFiberPoints) + " points, " + std::to_string(kMaxFiberDofs / 2) + " nodes)");
             fibers_.push_back(std::move(fd));
         }
+    // The onset parabola's constants (see addFiber): u = −ln(1 − cδ/2), s = δ − u/c, α/ρ = c·e^u/(2δ).
+    const double c = s_.muscle.c_per_m, delta = s_.muscle.onset_m, u = -std::log(1 - c * delta / 2);
+    onset_shift_m_ = delta - u / c;
+    onset_alpha_per_m2_ = c * std::exp(u) / (2 * delta);
     surface_nodes_ = boundaryNodes(model.mesh);
     for (int n : model.hyoid_nodes) hyoid_rest_.push_back(x0[n]);
 }
@@ -118,44 +126,49 @@ Eigen::Vector2d TongueForces::position(const Point& p, const Vector& x) const {
 void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
                             SparseMatrix* dfdx, std::vector<RankOne>* low_rank, double& tension) const {
     const int n = static_cast<int>(fd.dofs.size()), np = static_cast<int>(fd.points.size());
-    // Length l, its gradient g = ∂l/∂x (local dofs), H·v, and per segment its Hessian block.
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(n), vl(n), Hv = Eigen::VectorXd::Zero(n);
+    // 1. Length l and its rate dl/dt = Σ tᵢ·dsᵢ/dt; most fibres are slack (A ≤ 0) and stop here.
+    //    Fixed-capacity buffers (checked in the constructor): this runs ≈ 10⁵ times per second
+    //    of speech, and heap buffers here cost more than the arithmetic.
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFiberDofs, 1> vl(n);
     for (int a = 0; a < n; ++a) vl[a] = v[fd.dofs[a]];
-    std::vector<Eigen::Vector2d> p(np);
+    std::array<Eigen::Vector2d, kMaxFiberPoints> p, t, ds;
+    std::array<double, kMaxFiberPoints> len{};
     for (int i = 0; i < np; ++i) p[i] = position(fd.points[i], x);
-    std::vector<Eigen::Matrix2d> h(np - 1);     // per segment: ∂²|s|/∂s²
-    std::vector<char> has(np - 1, 0);
-    double l = 0;
+    double l = 0, ldot = 0;
     for (int i = 0; i + 1 < np; ++i) {
         const Eigen::Vector2d s = p[i + 1] - p[i];
-        const double len = s.norm();
-        if (len < 1e-12) continue;
-        l += len;
-        has[i] = 1;
-        const Eigen::Vector2d t = s / len;
-        h[i] = (Eigen::Matrix2d::Identity() - t * t.transpose()) / len;
-        Eigen::Vector2d ds = Eigen::Vector2d::Zero();  // ds/dt
-        for (const auto& term : fd.segment_terms[i]) ds += term.w * vl.segment<2>(term.local);
-        const Eigen::Vector2d hds = h[i] * ds;
-        for (const auto& term : fd.segment_terms[i]) {
-            g.segment<2>(term.local) += term.w * t;
-            Hv.segment<2>(term.local) += term.w * hds;
-        }
+        len[i] = s.norm();
+        if (len[i] < 1e-12) continue;
+        l += len[i];
+        t[i] = s / len[i];
+        ds[i].setZero();
+        for (const auto& term : fd.segment_terms[i]) ds[i] += term.w * vl.segment<2>(term.local);
+        ldot += t[i].dot(ds[i]);
     }
     const MuscleLaw& ml = s_.muscle;
-    const double ldot = g.dot(vl);
     const double lambda = fd.rest_m + lambda_offset * fd.rest_m / longest_[fd.muscle];
     const double A = l - lambda + ml.mu_s * ldot;
     if (A <= 0) { tension = 0; return; }
+    // 2. The gradient g = ∂l/∂x (local dofs), H·v, and per segment the Hessian ∂²|s|/∂s².
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFiberDofs, 1> g = Eigen::VectorXd::Zero(n), Hv = Eigen::VectorXd::Zero(n);
+    std::array<Eigen::Matrix2d, kMaxFiberPoints> h;
+    for (int i = 0; i + 1 < np; ++i) {
+        if (len[i] < 1e-12) continue;
+        h[i] = (Eigen::Matrix2d::Identity() - t[i] * t[i].transpose()) / len[i];
+        const Eigen::Vector2d hds = h[i] * ds[i];
+        for (const auto& term : fd.segment_terms[i]) {
+            g.segment<2>(term.local) += term.w * t[i];
+            Hv.segment<2>(term.local) += term.w * hds;
+        }
+    }
     // F₀(A) = ρ(exp(cA) − 1) with a C¹ onset: over 0 < A < δ a parabola αA² that meets the
     // exponential ρ(exp(c(A − s)) − 1) with equal value and slope at δ (u = −ln(1 − cδ/2),
     // s = δ − u/c, α = ρc·e^u/(2δ)). The kink of the plain law at A = 0 lets fibres at the
     // threshold switch on and off between Newton iterations; the shift s is ≈ δ/2 = 0.25 mm.
-    const double rho = rho_[fd.muscle], c = ml.c_per_m, delta = ml.onset_m;
-    const double uo = -std::log(1 - c * delta / 2), shift = delta - uo / c;
+    const double rho = rho_[fd.muscle], c = ml.c_per_m, delta = ml.onset_m, shift = onset_shift_m_;
     double F0, dF0;
     if (A < delta) {
-        const double alpha = rho * c * std::exp(uo) / (2 * delta);
+        const double alpha = rho * onset_alpha_per_m2_;
         F0 = alpha * A * A;
         dF0 = 2 * alpha * A;
     } else {
@@ -198,8 +211,8 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     // ∂f/∂x = −g·(∂F/∂x)ᵀ − F·H, ∂f/∂v = −g·(∂F/∂v)ᵀ: the −F·H blocks go to the sparse matrix,
     // the rank-one parts to low_rank.
     double* val = dfdx->valuePtr();
-    for (size_t i = 0; i < h.size(); ++i) {
-        if (!has[i]) continue;
+    for (int i = 0; i + 1 < np; ++i) {
+        if (len[i] < 1e-12) continue;
         const auto& sl = fd.segment_slot[i];
         const int m = static_cast<int>(fd.segment_dofs[i].size());
         for (const auto& ta : fd.segment_terms[i])

@@ -82,6 +82,7 @@ private:
         std::vector<double> w;
         Eigen::Vector2d fixed = Eigen::Vector2d::Zero();
     };
+    static constexpr int kMaxFiberDofs = 128, kMaxFiberPoints = 32;  // the GIPSA 2D fibres: ≤ 72 dofs, 15 points
     struct FiberData {
         struct Term {
             int local, pos;  // the node's x dof among the fibre's dofs, and among its segment's
@@ -106,6 +107,7 @@ private:
     ForceSettings s_;
     std::vector<std::string> names_;
     std::vector<double> longest_, rho_, fiber_max_n_;  // per muscle
+    double onset_shift_m_ = 0, onset_alpha_per_m2_ = 0;  // the force law's C¹ onset, from s_.muscle
     std::vector<FiberData> fibers_;
     std::vector<std::vector<int>> muscle_elements_;
     std::vector<int> surface_nodes_;

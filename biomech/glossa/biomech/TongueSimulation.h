@@ -81,6 +81,7 @@ private:
     bool step(double h, const std::vector<double>& lambda, State& s, int& bad);
     void factorise(const std::vector<TongueForces::RankOne>& terms, double cv);
     Vector solveNewton(const Vector& res) const;
+    static Vector hermite(const State& a, const State& b, double t, double h, double tf);
     TongueFrame frame(double t, const Vector& x, const std::vector<double>& lambda);
     std::string failureMessage(double t, int inverted_element, const Vector& x) const;
 
