@@ -105,9 +105,10 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+// Segments are half-open, [start, end): a frame on a boundary belongs to the segment it starts.
 bool occluded(const Speech& sp, double t0, double t1, double threshold_m2) {
     for (size_t k = 0; k < sp.areas.time_s.size(); ++k)
-        if (sp.areas.time_s[k] >= t0 && sp.areas.time_s[k] <= t1 && sp.areas.frames[k].minArea_m2() < threshold_m2) return true;
+        if (sp.areas.time_s[k] >= t0 && sp.areas.time_s[k] < t1 && sp.areas.frames[k].minArea_m2() < threshold_m2) return true;
     return false;
 }
 
