@@ -17,10 +17,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
 
-def render(glossa, score, rate, out, tag):
+def render(glossa, score, rate, out, tag, targets):
     files = {k: os.path.join(out, f"{tag}.{k}") for k in ("wav", "areaformants.csv", "motion.csv", "contours.csv", "TextGrid")}
     subprocess.run([glossa, "render", score, "-o", files["wav"], "--rate", str(rate), "--formants", files["areaformants.csv"],
-                    "--motion", files["motion.csv"], "--contours", files["contours.csv"], "--textgrid", files["TextGrid"]], check=True)
+                    "--motion", files["motion.csv"], "--contours", files["contours.csv"], "--textgrid", files["TextGrid"]] + (["--targets", targets] if targets else []), check=True)
     subprocess.run([glossa, "formants", files["wav"], "-o", os.path.join(out, f"{tag}.audioformants.csv")], check=True)
     files["audioformants.csv"] = os.path.join(out, f"{tag}.audioformants.csv")
     return files
@@ -73,6 +73,7 @@ def main():
     ap.add_argument("--glossa", default=os.path.join(ROOT, "build", "tools", "glossa"))
     ap.add_argument("--rates", default="1,1.8")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "rate_study"))
+    ap.add_argument("--targets", help="phoneme target table (default: glossa's scores/data/targets.toml)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     rates = [float(r) for r in a.rates.split(",")]
@@ -80,7 +81,7 @@ def main():
     for name, vowel in (("kak", "a"), ("kik", "i")):
         results[name] = []
         for rate in rates:
-            files = render(a.glossa, os.path.join(ROOT, "scores", "examples", f"{name}.score"), rate, a.out, f"{name}_rate{rate:g}")
+            files = render(a.glossa, os.path.join(ROOT, "scores", "examples", f"{name}.score"), rate, a.out, f"{name}_rate{rate:g}", a.targets)
             v0, v1 = vowel_interval(files["TextGrid"], vowel)
             q = 0.25 * (v1 - v0)
             audio, exact = medians(files["audioformants.csv"], v0 + q, v1 - q), medians(files["areaformants.csv"], v0 + q, v1 - q)
