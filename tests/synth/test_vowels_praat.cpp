@@ -63,9 +63,9 @@ TEST(FrenchVowels, SustainedVowelsMatchTheFrenchTargetsAndTheVowelSpace) {
         ASSERT_TRUE(std::isfinite(P[v][0]) && std::isfinite(P[v][1]) && std::isfinite(P[v][2])) << v;
         const Formants& T = targets.at(scores::ipaPhoneme(v));
         double tol[3] = {0.15, 0.15, 0.10};
-        // KNOWN GAP, issue 6 not met: /a/'s F1 is ≈ 16 % below the 690 Hz median (582 Hz by
-        // Praat), the highest this tongue reaches with the jaw fixed. Guarded here against
-        // getting worse; the acceptance's 15 % is the goal.
+        // KNOWN GAP, issue 6 not met: /a/'s F1 is 17.5 % below the 690 Hz median (569 Hz by
+        // Praat); with the jaw fixed this tongue tops out at ≈ 592 Hz (exact). Guarded here
+        // against getting worse; the acceptance's 15 % is the goal.
         if (v == "a") tol[0] = 0.18;
         for (int f = 0; f < 3; ++f)
             EXPECT_LE(std::abs(P[v][f] / T[f] - 1), tol[f])
