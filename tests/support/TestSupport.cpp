@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -65,11 +66,18 @@ double spectralPeak(const acoustics::Waveform& w, double lo, double hi, double s
     return 0.5 * (a + b);
 }
 
-std::optional<std::vector<double>> praatMeanFormants(const std::string& wav, double ceiling_hz) {
-    const std::string out = wav + ".praat.csv";
+namespace {
+// Runs ../shared/tools/praat/measure.sh: OUT (per-frame time,F1,F2,F3,…) and OUT.mean.
+bool runPraatMeasure(const std::string& wav, const std::string& out, double ceiling_hz) {
     const std::string cmd = "sh '" + sharedDir() + "/tools/praat/measure.sh' '" + wav + "' '" + out + "' " +
                             std::to_string(static_cast<int>(ceiling_hz)) + " >/dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0) return std::nullopt;
+    return std::system(cmd.c_str()) == 0;
+}
+}  // namespace
+
+std::optional<std::vector<double>> praatMeanFormants(const std::string& wav, double ceiling_hz) {
+    const std::string out = wav + ".praat.csv";
+    if (!runPraatMeasure(wav, out, ceiling_hz)) return std::nullopt;
     std::ifstream in(out + ".mean");
     std::string header, line;
     if (!std::getline(in, header) || !std::getline(in, line)) return std::nullopt;
@@ -79,6 +87,33 @@ std::optional<std::vector<double>> praatMeanFormants(const std::string& wav, dou
     for (int i = 0; std::getline(ss, cell, ','); ++i)
         if (i >= 2) v.push_back(cell == "NA" ? std::nan("") : std::stod(cell));
     return v;
+}
+
+std::array<double, 3> praatMedians(const std::string& wav, double t0, double t1, double ceiling_hz) {
+    const std::string out = wav + ".praat.csv";
+    if (!runPraatMeasure(wav, out, ceiling_hz)) return {NAN, NAN, NAN};
+    std::ifstream in(out);
+    std::string line;
+    std::getline(in, line);
+    std::array<std::vector<double>, 3> v;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::string cell;
+        std::vector<std::string> c;
+        while (std::getline(ss, cell, ',')) c.push_back(cell);
+        if (c.size() < 4) continue;
+        const double t = std::stod(c[0]);
+        if (t < t0 || t > t1) continue;
+        for (int f = 0; f < 3; ++f)
+            if (c[f + 1] != "NA" && c[f + 1] != "--undefined--") v[f].push_back(std::stod(c[f + 1]));
+    }
+    std::array<double, 3> m{NAN, NAN, NAN};
+    for (int f = 0; f < 3; ++f)
+        if (!v[f].empty()) {
+            std::nth_element(v[f].begin(), v[f].begin() + v[f].size() / 2, v[f].end());
+            m[f] = v[f][v[f].size() / 2];
+        }
+    return m;
 }
 
 }  // namespace glossa::test

@@ -1,5 +1,6 @@
 // Helpers shared by glossa's tests: reference data location, spectra of test signals, Praat.
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,5 +26,7 @@ double spectralPeak(const acoustics::Waveform& w, double lo_hz, double hi_hz, do
 
 // Praat's mean F1–F3 over the middle half of a WAV (../shared/tools/praat/measure.sh).
 std::optional<std::vector<double>> praatMeanFormants(const std::string& wav, double ceiling_hz = 5000);
+// Praat's F1–F3 medians over the frames between t0 and t1 (NaN where Praat gives none).
+std::array<double, 3> praatMedians(const std::string& wav, double t0, double t1, double ceiling_hz = 5000);
 
 }  // namespace glossa::test

@@ -2,13 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
-#include "TestSupport.h"
 #include "glossa/biomech/TongueModel.h"
 #include "glossa/scores/PhonemeTargets.h"
 
@@ -121,35 +117,6 @@ std::vector<Movement> dorsumMovements(const synth::Speech& sp, const biomech::To
         moves.push_back(m);
     }
     return moves;
-}
-
-// Praat's F1–F3 medians between t0 and t1 from measure.sh's CSV (time,F1,F2,F3,…).
-std::array<double, 3> praatMedians(const std::string& wav, double t0, double t1) {
-    const std::string out = wav + ".praat.csv";
-    const std::string cmd = "sh '" + sharedDir() + "/tools/praat/measure.sh' '" + wav + "' '" + out + "' 5000 >/dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0) return {NAN, NAN, NAN};
-    std::ifstream in(out);
-    std::string line;
-    std::getline(in, line);
-    std::array<std::vector<double>, 3> v;
-    while (std::getline(in, line)) {
-        std::stringstream ss(line);
-        std::string cell;
-        std::vector<std::string> c;
-        while (std::getline(ss, cell, ',')) c.push_back(cell);
-        if (c.size() < 4) continue;
-        const double t = std::stod(c[0]);
-        if (t < t0 || t > t1) continue;
-        for (int f = 0; f < 3; ++f)
-            if (c[f + 1] != "NA" && c[f + 1] != "--undefined--") v[f].push_back(std::stod(c[f + 1]));
-    }
-    std::array<double, 3> m{NAN, NAN, NAN};
-    for (int f = 0; f < 3; ++f)
-        if (!v[f].empty()) {
-            std::nth_element(v[f].begin(), v[f].begin() + v[f].size() / 2, v[f].end());
-            m[f] = v[f][v[f].size() / 2];
-        }
-    return m;
 }
 
 }  // namespace glossa::test

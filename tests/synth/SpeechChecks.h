@@ -41,8 +41,4 @@ struct Movement {
 // The dorsum's movements between successive command switches (segment starts − lead).
 std::vector<Movement> dorsumMovements(const synth::Speech& sp, const biomech::TongueSurface& surface);
 
-// Praat's F1–F3 medians between t0 and t1 of a WAV (../shared/tools/praat/measure.sh, ceiling
-// 5000 Hz); NaN where Praat gives none.
-std::array<double, 3> praatMedians(const std::string& wav, double t0, double t1);
-
 }  // namespace glossa::test
