@@ -8,6 +8,10 @@ T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
+# The bad-input contract: exit status 2 and one line on stderr ($T/err) starting `FILE:LINE: `.
+input_error() {  # rc file line
+  [ "$1" -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$2:$3: " "$T/err"
+}
 
 for sub in "" transfer tube formants model simulate render check fit; do
   if "$G" $sub --help >"$T/help" 2>&1 && grep -q -i "usage" "$T/help"; then ok; else bad "glossa $sub --help"; fi
@@ -70,7 +74,7 @@ rm -f "$T/out.wav"
 check_bad_sound() {  # name; file prepared by the caller
   rm -f "$T/out.csv"
   "$G" formants "$T/$1" -o "$T/out.csv" 2>"$T/err"; local rc=$?
-  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$T/$1:0: " "$T/err" && [ ! -e "$T/out.csv" ]; then ok
+  if input_error $rc "$T/$1" 0 && [ ! -e "$T/out.csv" ]; then ok
   else bad "formants $1: exit $rc, '$(cat "$T/err")'"; fi
 }
 : >"$T/empty.wav"; check_bad_sound empty.wav
@@ -108,7 +112,7 @@ check_bad_cmd() {  # name line content
   local name=$1 line=$2; shift 2
   printf "%b" "$*" >"$T/$name.csv"; rm -f "$T/m.csv" "$T/c.csv"
   "$G" simulate "$T/$name.csv" -o "$T/m.csv" --contours "$T/c.csv" 2>"$T/err"; local rc=$?
-  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$T/$name.csv:$line: " "$T/err" && [ ! -e "$T/m.csv" ] && [ ! -e "$T/c.csv" ]; then ok
+  if input_error $rc "$T/$name.csv" "$line" && [ ! -e "$T/m.csv" ] && [ ! -e "$T/c.csv" ]; then ok
   else bad "simulate $name: exit $rc '$(cat "$T/err")'"; fi
 }
 check_bad_cmd unknown_muscle 1 "time_s,GGP,XYZ\n0,0,0\n0.1,-5,0\n"
@@ -152,7 +156,7 @@ check_bad_score() {  # name line content [extra options]; the error names the sc
   printf "%b" "$content" >"$T/$name.score"; rm -f "$T"/o.*
   "$G" render "$T/$name.score" -o "$T/o.wav" --formants "$T/o.f" --areas "$T/o.a" --motion "$T/o.m" --textgrid "$T/o.tg" "$@" 2>"$T/err"; local rc=$?
   local file="$T/$name.score"; [ "$name" = bad_table ] && file="$T/bad.toml"
-  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$file:$line: " "$T/err" && ! ls "$T"/o.* >/dev/null 2>&1; then ok
+  if input_error $rc "$file" "$line" && ! ls "$T"/o.* >/dev/null 2>&1; then ok
   else bad "render $name: exit $rc '$(cat "$T/err")'"; fi
 }
 check_bad_score overlap 3 "0 0.1 _\n0.1 0.3 a\n0.25 0.4 k\n"
@@ -184,7 +188,7 @@ fi
 check_bad_suite() {  # name line content
   local name=$1 line=$2; printf "%b" "$3" >"$T/$name.toml"; rm -f "$T/jb.xml"
   "$G" check "$T/$name.toml" --junit "$T/jb.xml" >"$T/out" 2>"$T/err"; local rc=$?
-  if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$T/$name.toml:$line: " "$T/err" && [ ! -e "$T/jb.xml" ] && [ ! -s "$T/out" ]; then ok
+  if input_error $rc "$T/$name.toml" "$line" && [ ! -e "$T/jb.xml" ] && [ ! -s "$T/out" ]; then ok
   else bad "check $name: exit $rc '$(cat "$T/err")'"; fi
 }
 check_bad_suite syntax 2 '[[case]]\nname = \n'
