@@ -8,12 +8,11 @@
 
 namespace glossa::acoustics {
 
-double AreaFunction::totalLength_m() const {
-    return std::accumulate(length_m.begin(), length_m.end(), 0.0);
-}
+double AreaFunction::totalLength_m() const { return std::accumulate(length_m.begin(), length_m.end(), 0.0); }
 
 double AreaFunction::minArea_m2() const {
-    return area_m2.empty() ? std::numeric_limits<double>::infinity() : *std::min_element(area_m2.begin(), area_m2.end());
+    return area_m2.empty() ? std::numeric_limits<double>::infinity()
+                           : *std::min_element(area_m2.begin(), area_m2.end());
 }
 
 AreaFunction AreaFunction::uniform(int sections, double section_length_m, double area_m2) {
@@ -26,8 +25,8 @@ AreaFunction AreaFunction::uniform(int sections, double section_length_m, double
 void resampleUniform(const AreaFunction& af, int n, double* out) {
     const double total = af.totalLength_m();
     const double dz = total / n;
-    int k = 0;            // current source section
-    double k_start = 0;   // its start position
+    int k = 0;           // current source section
+    double k_start = 0;  // its start position
     for (int i = 0; i < n; ++i) {
         const double a = i * dz, b = (i + 1 == n) ? total : (i + 1) * dz;
         double sum = 0;

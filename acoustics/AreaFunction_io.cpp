@@ -20,8 +20,8 @@ void checkSection(const CsvTable& t, size_t row, double length_cm, double area_c
 
 void finishFrame(const CsvTable& t, AreaFunctionSequence& seq, AreaFunction& frame, int first_line) {
     if (frame.sections() < 2)
-        throw InputError(t.file, first_line, "an area function needs at least 2 sections, found " +
-                                                 std::to_string(frame.sections()));
+        throw InputError(t.file, first_line,
+                         "an area function needs at least 2 sections, found " + std::to_string(frame.sections()));
     seq.frames.push_back(std::move(frame));
     frame = AreaFunction{};
 }
@@ -31,8 +31,10 @@ void finishFrame(const CsvTable& t, AreaFunctionSequence& seq, AreaFunction& fra
 AreaFunctionSequence parseAreaFunctionText(const std::string& text, const std::string& name) {
     CsvTable t = parseCsvTable(text, name);
     const bool timed = t.column("time_s") >= 0;
-    if (timed) requireHeader(t, {"time_s", "length_cm", "area_cm2"});
-    else requireHeader(t, {"length_cm", "area_cm2"});
+    if (timed)
+        requireHeader(t, {"time_s", "length_cm", "area_cm2"});
+    else
+        requireHeader(t, {"length_cm", "area_cm2"});
     const int jl = t.column("length_cm"), ja = t.column("area_cm2"), jt = t.column("time_s");
     if (t.rows.empty()) throw InputError(name, t.header_line, "no sections after the header");
 
@@ -63,8 +65,9 @@ AreaFunctionSequence readAreaFunctionFile(const std::string& path) {
 AreaFunction readAreaFunction(const std::string& path) {
     AreaFunctionSequence seq = readAreaFunctionFile(path);
     if (seq.frames.size() != 1)
-        throw InputError(path, 0, "expected a single area function, found a sequence of " +
-                                      std::to_string(seq.frames.size()) + " frames");
+        throw InputError(
+            path, 0,
+            "expected a single area function, found a sequence of " + std::to_string(seq.frames.size()) + " frames");
     return seq.frames[0];
 }
 
@@ -83,8 +86,8 @@ std::string formatAreaFunctionSequence(const AreaFunctionSequence& seq) {
     char buf[96];
     for (size_t f = 0; f < seq.frames.size(); ++f)
         for (int i = 0; i < seq.frames[f].sections(); ++i) {
-            std::snprintf(buf, sizeof buf, "%.6f,%.6g,%.6g\n", seq.time_s[f],
-                          seq.frames[f].length_m[i] / kCm, seq.frames[f].area_m2[i] / kCm2);
+            std::snprintf(buf, sizeof buf, "%.6f,%.6g,%.6g\n", seq.time_s[f], seq.frames[f].length_m[i] / kCm,
+                          seq.frames[f].area_m2[i] / kCm2);
             out += buf;
         }
     return out;

@@ -20,8 +20,10 @@ std::optional<cplx> refinePole(const TransferDenominator& den, cplx s0, double s
         if (std::abs(df) == 0) break;
         const cplx x2 = x1 - f1 * (x1 - x0) / df;
         if (!std::isfinite(x2.real()) || !std::isfinite(x2.imag())) return std::nullopt;
-        x0 = x1; f0 = f1;
-        x1 = x2; f1 = den(x1);
+        x0 = x1;
+        f0 = f1;
+        x1 = x2;
+        f1 = den(x1);
         if (std::abs(x1 - x0) < 1e-9 * std::abs(x1)) return x1;
     }
     return std::nullopt;
@@ -52,7 +54,8 @@ std::vector<Formant> areaFunctionFormants(const AreaFunction& af, const TractAco
     auto extend = [&](size_t upto) {  // db covers grid[0 .. upto)
         upto = std::min(upto, grid.size());
         if (upto <= db.size()) return;
-        const std::vector<double> part(grid.begin() + static_cast<long>(db.size()), grid.begin() + static_cast<long>(upto));
+        const std::vector<double> part(grid.begin() + static_cast<long>(db.size()),
+                                       grid.begin() + static_cast<long>(upto));
         const std::vector<double> more = transferMagnitude_db(af, ac, part);
         db.insert(db.end(), more.begin(), more.end());
     };
@@ -66,8 +69,7 @@ std::vector<Formant> areaFunctionFormants(const AreaFunction& af, const TractAco
         const cplx s0(-std::numbers::pi * std::max(fm.bandwidth_hz, 1.0), kTwoPi * fm.frequency_hz);
         if (auto pole = refinePole(den, s0, kTwoPi * 0.5)) {
             const Formant p{pole->imag() / kTwoPi, std::max(0.0, -pole->real() / std::numbers::pi)};
-            if (std::abs(p.frequency_hz - fm.frequency_hz) < tol && pole->real() <= 1e-6 * std::abs(*pole))
-                fm = p;
+            if (std::abs(p.frequency_hz - fm.frequency_hz) < tol && pole->real() <= 1e-6 * std::abs(*pole)) fm = p;
         }
         if (fm.frequency_hz < search.min_hz) continue;
         if (!out.empty() && std::abs(fm.frequency_hz - out.back().frequency_hz) < 1e-3) continue;

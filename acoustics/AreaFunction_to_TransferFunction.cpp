@@ -39,8 +39,8 @@ SectionConstants sectionConstants(double length_m, double area_m2, const TractAc
     k.z0 = rho * c / A;
     if (ac.viscous_thermal_losses) {
         k.r_sqrt_w = S * length_m / (A * A) * std::sqrt(rho * ac.air_viscosity_pa_s / 2);
-        k.g_sqrt_w = S * length_m * (ac.heat_ratio - 1) / (rho * c * c) *
-                     std::sqrt(ac.conduction_over_cp_kg_m_s / (2 * rho));
+        k.g_sqrt_w =
+            S * length_m * (ac.heat_ratio - 1) / (rho * c * c) * std::sqrt(ac.conduction_over_cp_kg_m_s / (2 * rho));
     }
     if (ac.yielding_walls) k.wall_area = S * length_m;
     return k;
@@ -117,7 +117,8 @@ TransferDenominator::TransferDenominator(const AreaFunction& af, const TractAcou
 ChainMatrix TransferDenominator::chain(cplx s) const {
     const FrequencyFactors f = frequencyFactors(s, ac_);  // once, not per section
     ChainMatrix m;
-    for (const Section& q : sections_) m = multiply(m, partsChain({q.tau, q.z0, q.r_sqrt_w, q.g_sqrt_w, q.wall_area}, q.parts, f));
+    for (const Section& q : sections_)
+        m = multiply(m, partsChain({q.tau, q.z0, q.r_sqrt_w, q.g_sqrt_w, q.wall_area}, q.parts, f));
     return m;
 }
 
@@ -149,10 +150,9 @@ std::vector<double> transferMagnitude_db(const AreaFunction& af, const TractAcou
         for (size_t f = 0; f < nf; ++f) {
             const ChainMatrix t = tSection(k, ff[f], cplx(0, tan_half[f]), cplx(0, sin_full[f]));
             for (int p = 0; p < parts; ++p) m[f] = multiply(m[f], t);
-            const double big = std::max({std::abs(m[f].a.real()) + std::abs(m[f].a.imag()),
-                                         std::abs(m[f].b.real()) + std::abs(m[f].b.imag()),
-                                         std::abs(m[f].c.real()) + std::abs(m[f].c.imag()),
-                                         std::abs(m[f].d.real()) + std::abs(m[f].d.imag())});
+            const double big = std::max(
+                {std::abs(m[f].a.real()) + std::abs(m[f].a.imag()), std::abs(m[f].b.real()) + std::abs(m[f].b.imag()),
+                 std::abs(m[f].c.real()) + std::abs(m[f].c.imag()), std::abs(m[f].d.real()) + std::abs(m[f].d.imag())});
             if (big > 1e100) {
                 m[f] = {m[f].a / big, m[f].b / big, m[f].c / big, m[f].d / big};
                 log_scale[f] += std::log10(big);

@@ -7,8 +7,7 @@ namespace glossa::acoustics {
 
 std::string formatFormantTrackCsv(const FormantTrack& track) {
     std::string out = "time_s,intensity_db";
-    for (int k = 1; k <= track.max_formants; ++k)
-        out += ",F" + std::to_string(k) + "_hz,B" + std::to_string(k) + "_hz";
+    for (int k = 1; k <= track.max_formants; ++k) out += ",F" + std::to_string(k) + "_hz,B" + std::to_string(k) + "_hz";
     out += "\n";
     char buf[64];
     for (const auto& fr : track.frames) {

@@ -10,8 +10,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 }  // namespace
 
-KellyLochbaumTract::KellyLochbaumTract(int sections, const TractAcoustics& acoustics)
-    : n_(sections), ac_(acoustics) {
+KellyLochbaumTract::KellyLochbaumTract(int sections, const TractAcoustics& acoustics) : n_(sections), ac_(acoustics) {
     if (n_ < 2) throw std::invalid_argument("KellyLochbaumTract needs at least 2 sections");
     ac_.validate();
     for (Coefficients* c : {&cur_, &target_, &step_}) {
@@ -67,7 +66,9 @@ void KellyLochbaumTract::computeCoefficients(const double* area, double dz, Coef
     c.glottis_gain = (1 + ac_.glottal_reflection) / 2 / c.admittance[0];
     c.lip_impedance = 1 / c.admittance[n_ - 1];
     if (!ac_.lip_radiation) {
-        c.lip_b0 = -1; c.lip_b1 = 0; c.lip_a1 = 0;
+        c.lip_b0 = -1;
+        c.lip_b1 = 0;
+        c.lip_a1 = 0;
         return;
     }
     // Flanagan's piston load normalised by the lip section's impedance (acoustics.md, Titze).

@@ -25,7 +25,11 @@ LFPulse::LFPulse(double rd) : rd_(rd) {
         eps_ -= g / dg;
     }
     // α from zero net flow over the period (bisection: rawFlow(1) decreases with α).
-    auto net = [&](double a) { alpha_ = a; e0_ = -1 / (std::exp(a * te_) * std::sin(wg_ * te_)); return rawFlow(1); };
+    auto net = [&](double a) {
+        alpha_ = a;
+        e0_ = -1 / (std::exp(a * te_) * std::sin(wg_ * te_));
+        return rawFlow(1);
+    };
     double lo = -20, hi = 20;
     while (net(hi) > 0 && hi < 1e4) hi *= 2;
     while (net(lo) < 0 && lo > -1e4) lo *= 2;
@@ -43,7 +47,9 @@ LFPulse::LFPulse(double rd) : rd_(rd) {
 // ∫₀ᵗ E, with Ee = 1 and T0 = 1.
 double LFPulse::rawFlow(double t) const {
     const double a = alpha_, w = wg_;
-    auto open = [&](double x) { return e0_ * (std::exp(a * x) * (a * std::sin(w * x) - w * std::cos(w * x)) + w) / (a * a + w * w); };
+    auto open = [&](double x) {
+        return e0_ * (std::exp(a * x) * (a * std::sin(w * x) - w * std::cos(w * x)) + w) / (a * a + w * w);
+    };
     if (t <= te_) return open(t);
     const double tail = std::exp(-eps_ * (1 - te_));
     const double x = t - te_;

@@ -46,8 +46,8 @@ bool cutLine(const SagittalGridLine& g, const MidSagittalOutline& o, Point2& in,
 
 }  // namespace
 
-AreaFunction midSagittalToAreaFunction(const SagittalGrid& grid, const MidSagittalOutline& outline,
-                                       const LipTube& lips, std::vector<SagittalCut>* cuts_out) {
+AreaFunction midSagittalToAreaFunction(const SagittalGrid& grid, const MidSagittalOutline& outline, const LipTube& lips,
+                                       std::vector<SagittalCut>* cuts_out) {
     if (grid.lines.empty()) throw std::invalid_argument("the sagittal grid has no lines");
     std::vector<SagittalCut> cuts{{-1, outline.glottis_inner, outline.glottis_outer, 0, 0}};
     std::vector<const SagittalGridLine*> law{&grid.lines.front()};

@@ -53,8 +53,7 @@ double SincInterpolator::at(const double* x, long n, double u, double cutoff) co
     return norm != 0 ? acc / norm : 0.0;  // unity gain at DC
 }
 
-PolyphaseInterpolator::PolyphaseInterpolator(double cutoff, int zero_crossings, int phases)
-    : phases_(phases) {
+PolyphaseInterpolator::PolyphaseInterpolator(double cutoff, int zero_crossings, int phases) : phases_(phases) {
     const double c = std::min(1.0, cutoff);
     const SincInterpolator kernel_source(zero_crossings);
     half_ = static_cast<int>(std::ceil(zero_crossings / c));

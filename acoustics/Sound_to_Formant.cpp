@@ -12,7 +12,8 @@
 namespace glossa::acoustics {
 
 void FormantAnalysis::validate() const {
-    if (!(ceiling_hz >= 500 && ceiling_hz <= 50000)) throw std::invalid_argument("ceiling must be within 500..50000 Hz");
+    if (!(ceiling_hz >= 500 && ceiling_hz <= 50000))
+        throw std::invalid_argument("ceiling must be within 500..50000 Hz");
     if (!(step_s >= 0 && step_s <= 1)) throw std::invalid_argument("time step must be within 0..1 s");
     if (!(window_s >= 0.001 && window_s <= 1)) throw std::invalid_argument("window must be within 0.001..1 s");
     if (!(formants >= 1 && formants <= 20)) throw std::invalid_argument("number of formants must be within 1..20");
@@ -62,7 +63,8 @@ std::vector<Formant> formantsFromLpc(const std::vector<double>& a, double nyquis
         if (f < kSafetyMargin_hz || f > nyquist_hz - kSafetyMargin_hz) continue;
         out.push_back({f, -std::log(std::norm(z)) * nyquist_hz / kPi});
     }
-    std::sort(out.begin(), out.end(), [](const Formant& p, const Formant& q) { return p.frequency_hz < q.frequency_hz; });
+    std::sort(out.begin(), out.end(),
+              [](const Formant& p, const Formant& q) { return p.frequency_hz < q.frequency_hz; });
     return out;
 }
 
@@ -105,8 +107,8 @@ FormantTrack soundToFormants(const Waveform& sound, const FormantAnalysis& an) {
         nsamp = nx;
     }
     if (std::min(nsamp, nx) < poles + 1)
-        throw std::invalid_argument("the sound is too short for the analysis (" + std::to_string(nx) +
-                                    " samples at " + std::to_string(static_cast<int>(1 / g.dx)) + " Hz)");
+        throw std::invalid_argument("the sound is too short for the analysis (" + std::to_string(nx) + " samples at " +
+                                    std::to_string(static_cast<int>(1 / g.dx)) + " Hz)");
     const std::vector<double> window = gaussianWindow(nsamp);
 
     FormantTrack track;
@@ -132,7 +134,8 @@ FormantTrack soundToFormants(const Waveform& sound, const FormantAnalysis& an) {
         if (peak == 0) continue;  // Burg cannot take all zeros
         const long len = end - start + 1;
         for (long j = 0; j < len; ++j) frame[j] = g.s[start + j] * window[j];
-        if (burg(frame.data(), static_cast<int>(len), poles, a, work)) fr.formants = formantsFromLpc(a, 0.5 / g.dx, roots);
+        if (burg(frame.data(), static_cast<int>(len), poles, a, work))
+            fr.formants = formantsFromLpc(a, 0.5 / g.dx, roots);
         if (static_cast<int>(fr.formants.size()) > track.max_formants) fr.formants.resize(track.max_formants);
     }
     return track;

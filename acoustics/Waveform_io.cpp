@@ -3,8 +3,8 @@
 #include <sndfile.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 

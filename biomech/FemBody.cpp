@@ -38,18 +38,28 @@ int sparseSlot(const SparseMatrix& m, int row, int col) {
     const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
     const int* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
     const int* it = std::lower_bound(begin, end, row);
-    if (it == end || *it != row) throw std::logic_error("sparse pattern has no entry (" + std::to_string(row) + ", " + std::to_string(col) + ")");
+    if (it == end || *it != row)
+        throw std::logic_error("sparse pattern has no entry (" + std::to_string(row) + ", " + std::to_string(col) +
+                               ")");
     return static_cast<int>(it - m.innerIndexPtr());
 }
 
 namespace {
 struct YeohLaw {
-    static StressTangent iso(const Matrix2& F, double s, const Material& m, bool t) { return yeohIsochoric(F, s * m.c10_pa, s * m.c20_pa, t); }
-    static StressTangent vol(const Matrix2& F, double s, const Material& m, bool t) { return logVolumetric(F, s * m.bulk_pa(), t); }
+    static StressTangent iso(const Matrix2& F, double s, const Material& m, bool t) {
+        return yeohIsochoric(F, s * m.c10_pa, s * m.c20_pa, t);
+    }
+    static StressTangent vol(const Matrix2& F, double s, const Material& m, bool t) {
+        return logVolumetric(F, s * m.bulk_pa(), t);
+    }
 };
 struct LinearLaw {
-    static StressTangent iso(const Matrix2& F, double s, const Material& m, bool t) { return linearDeviatoric(F, s * m.shear_pa(), t); }
-    static StressTangent vol(const Matrix2& F, double s, const Material& m, bool t) { return linearVolumetric(F, s * m.bulk_pa(), t); }
+    static StressTangent iso(const Matrix2& F, double s, const Material& m, bool t) {
+        return linearDeviatoric(F, s * m.shear_pa(), t);
+    }
+    static StressTangent vol(const Matrix2& F, double s, const Material& m, bool t) {
+        return linearVolumetric(F, s * m.bulk_pa(), t);
+    }
 };
 }  // namespace
 
@@ -68,7 +78,8 @@ FemBody::FemBody(Mesh mesh, Material material) : mesh_(std::move(mesh)), materia
             const Eigen::Matrix2d J0 = X.transpose() * dxi;  // ∂X/∂ξ
             const double det = J0.determinant();
             if (!(det > 0))
-                throw std::invalid_argument("element " + std::to_string(e) + " is inverted or clockwise in the rest mesh");
+                throw std::invalid_argument("element " + std::to_string(e) +
+                                            " is inverted or clockwise in the rest mesh");
             return Point{dxi * J0.inverse(), w * det * mesh_.thickness_m};
         };
         for (int g = 0; g < 4; ++g) data_[e].gauss[g] = point(kXi[g] * kGauss, kEta[g] * kGauss, 1.0);
@@ -94,7 +105,7 @@ FemBody::FemBody(Mesh mesh, Material material) : mesh_(std::move(mesh)), materia
         for (int i : data_[e].slot) k.valuePtr()[i] = 0;
         f.setZero();
         const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x0, f, &k, nullptr)
-                                                              : element<LinearLaw>(e, x0, f, &k, nullptr);
+                                                             : element<LinearLaw>(e, x0, f, &k, nullptr);
         if (!ok) throw std::invalid_argument("element " + std::to_string(e) + " is inverted in the rest mesh");
         for (int i = 0; i < 64; ++i) data_[e].rest_tangent[i] = k.valuePtr()[data_[e].slot[i]];
         for (int i : data_[e].slot) k.valuePtr()[i] = 0;
@@ -107,7 +118,7 @@ bool FemBody::materialTangent(const Vector& x, SparseMatrix& K) const {
     Vector f = Vector::Zero(dofs());
     for (int e = 0; e < mesh_.elementCount(); ++e) {
         const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x, f, &K, nullptr, true)
-                                                              : element<LinearLaw>(e, x, f, &K, nullptr, true);
+                                                             : element<LinearLaw>(e, x, f, &K, nullptr, true);
         if (!ok) return false;
     }
     return true;
@@ -128,7 +139,8 @@ Vector FemBody::referencePositions() const {
 }
 
 void FemBody::setStiffening(const std::vector<double>& factor) {
-    if (static_cast<int>(factor.size()) != mesh_.elementCount()) throw std::invalid_argument("one stiffening factor per element");
+    if (static_cast<int>(factor.size()) != mesh_.elementCount())
+        throw std::invalid_argument("one stiffening factor per element");
     stiffening_ = factor;
 }
 
@@ -179,7 +191,6 @@ bool FemBody::element(int e, const Vector& x, Vector& f, SparseMatrix* K, double
     return true;
 }
 
-
 bool FemBody::internalForces(const Vector& x, Vector& f, SparseMatrix* K, int* inverted) const {
     f.setZero(dofs());
     if (K) {
@@ -188,7 +199,7 @@ bool FemBody::internalForces(const Vector& x, Vector& f, SparseMatrix* K, int* i
     }
     for (int e = 0; e < mesh_.elementCount(); ++e) {
         const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x, f, K, nullptr)
-                                                              : element<LinearLaw>(e, x, f, K, nullptr);
+                                                             : element<LinearLaw>(e, x, f, K, nullptr);
         if (!ok) {
             if (inverted) *inverted = e;
             return false;
@@ -203,7 +214,7 @@ double FemBody::strainEnergy(const Vector& x) const {
     double energy = 0;
     for (int e = 0; e < mesh_.elementCount(); ++e) {
         const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x, f, nullptr, &energy)
-                                                              : element<LinearLaw>(e, x, f, nullptr, &energy);
+                                                             : element<LinearLaw>(e, x, f, nullptr, &energy);
         if (!ok) return INFINITY;
     }
     return energy;

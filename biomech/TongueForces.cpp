@@ -1,8 +1,8 @@
 #include "glossa/biomech/TongueForces.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -38,8 +38,11 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
             fd.muscle = static_cast<int>(m);
             for (const auto& p : f.points) {
                 Point pt;
-                if (p.kind == FiberPoint::Kind::node) { pt.nodes = {p.node}; pt.w = {1.0}; }
-                else if (p.kind == FiberPoint::Kind::fixed) pt.fixed = p.fixed_m;
+                if (p.kind == FiberPoint::Kind::node) {
+                    pt.nodes = {p.node};
+                    pt.w = {1.0};
+                } else if (p.kind == FiberPoint::Kind::fixed)
+                    pt.fixed = p.fixed_m;
                 else {
                     const auto N = bilinearShape(p.xi, p.eta);
                     for (int a = 0; a < 4; ++a) {
@@ -50,7 +53,11 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
                 std::vector<int> local;
                 for (int n : pt.nodes) {
                     auto it = std::find(fd.dofs.begin(), fd.dofs.end(), 2 * n);
-                    if (it == fd.dofs.end()) { fd.dofs.push_back(2 * n); fd.dofs.push_back(2 * n + 1); it = fd.dofs.end() - 2; }
+                    if (it == fd.dofs.end()) {
+                        fd.dofs.push_back(2 * n);
+                        fd.dofs.push_back(2 * n + 1);
+                        it = fd.dofs.end() - 2;
+                    }
                     local.push_back(static_cast<int>(it - fd.dofs.begin()));
                 }
                 fd.point_local.push_back(local);
@@ -60,7 +67,10 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
                 std::vector<int> seg;
                 for (size_t q = i; q <= i + 1; ++q)
                     for (int l : fd.point_local[q])
-                        if (std::find(seg.begin(), seg.end(), l) == seg.end()) { seg.push_back(l); seg.push_back(l + 1); }
+                        if (std::find(seg.begin(), seg.end(), l) == seg.end()) {
+                            seg.push_back(l);
+                            seg.push_back(l + 1);
+                        }
                 fd.segment_dofs.push_back(seg);
                 // s = Σ_k w_k⁺ x_k − Σ_k w_k⁻ x_k: signed weights of the segment's nodes, and
                 // where each one's dofs sit among the segment's.
@@ -73,8 +83,9 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
                 fd.segment_terms.push_back(std::move(terms));
             }
             if (fd.dofs.size() > size_t{kMaxFiberDofs} || fd.points.size() > size_t{kMaxFiberPoints})
-                throw std::invalid_argument("tongue model: muscle " + model.muscles[m].name + " has a fibre longer than glossa's limits (" +
-                                            std::to_string(kMaxFiberPoints) + " points, " + std::to_string(kMaxFiberDofs / 2) + " nodes)");
+                throw std::invalid_argument(
+                    "tongue model: muscle " + model.muscles[m].name + " has a fibre longer than glossa's limits (" +
+                    std::to_string(kMaxFiberPoints) + " points, " + std::to_string(kMaxFiberDofs / 2) + " nodes)");
             fd.rest_m = smoothedLength(fd, rest);
             longest_[m] = std::max(longest_[m], fd.rest_m);
             fibers_.push_back(std::move(fd));
@@ -159,9 +170,13 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     const MuscleLaw& ml = s_.muscle;
     const double lambda = fd.rest_m + lambda_offset * fd.rest_m / longest_[fd.muscle];
     const double A = l - lambda + ml.mu_s * ldot;
-    if (A <= 0) { tension = 0; return; }
+    if (A <= 0) {
+        tension = 0;
+        return;
+    }
     // 2. The gradient g = ∂l/∂x (local dofs), H·v, and per segment the Hessian ∂²L/∂s² = (I − t·tᵀ)/L.
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFiberDofs, 1> g = Eigen::VectorXd::Zero(n), Hv = Eigen::VectorXd::Zero(n);
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFiberDofs, 1> g = Eigen::VectorXd::Zero(n),
+                                                                  Hv = Eigen::VectorXd::Zero(n);
     std::array<Eigen::Matrix2d, kMaxFiberPoints> h;
     for (int i = 0; i + 1 < np; ++i) {
         if (len[i] < 1e-12) continue;
@@ -261,10 +276,17 @@ static bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::
         const Eigen::Vector2d d = w[i + 1] - w[i];
         const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
         const double dist = (p - (w[i] + t * d)).squaredNorm();
-        if (dist < best) { best = dist; seg = i; tpar = t; }
+        if (dist < best) {
+            best = dist;
+            seg = i;
+            tpar = t;
+        }
     }
     if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
-    auto segNormal = [&](size_t i) { const Eigen::Vector2d d = w[i + 1] - w[i]; return Eigen::Vector2d(-d.y(), d.x()).normalized(); };
+    auto segNormal = [&](size_t i) {
+        const Eigen::Vector2d d = w[i + 1] - w[i];
+        return Eigen::Vector2d(-d.y(), d.x()).normalized();
+    };
     auto vertexNormal = [&](size_t v) {
         if (v == 0) return segNormal(0);
         if (v + 1 == w.size()) return segNormal(v - 1);
@@ -292,8 +314,13 @@ static bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::
 // The penalty law, C¹ in the depth d: f = k·d²/(2δ) for d < δ, then k·(d − δ/2) (a kink at d = 0
 // makes Newton's matrix jump each time a node touches or leaves the wall).
 static void penalty(double k, double delta, double d, double& force, double& stiffness) {
-    if (d < delta) { force = 0.5 * k * d * d / delta; stiffness = k * d / delta; }
-    else { force = k * (d - 0.5 * delta); stiffness = k; }
+    if (d < delta) {
+        force = 0.5 * k * d * d / delta;
+        stiffness = k * d / delta;
+    } else {
+        force = k * (d - 0.5 * delta);
+        stiffness = k;
+    }
 }
 
 void TongueForces::addContact(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv,
@@ -315,7 +342,8 @@ void TongueForces::addContact(const Vector& x, const Vector& v, Vector& f, Spars
             const double dc_dd = pen.depth < s_.contact_onset_m ? c0 / s_.contact_onset_m : 0.0;
             f.segment<2>(2 * node) += (force - c * vn) * pen.normal;
             if (dfdx) {
-                const Eigen::Matrix2d J = k * pen.normal * pen.ddepth_dp.transpose() + (force - c * vn) * pen.dnormal_dp -
+                const Eigen::Matrix2d J = k * pen.normal * pen.ddepth_dp.transpose() +
+                                          (force - c * vn) * pen.dnormal_dp -
                                           dc_dd * vn * pen.normal * pen.ddepth_dp.transpose() -
                                           c * pen.normal * (pen.dnormal_dp.transpose() * vel).transpose();
                 const Eigen::Matrix2d Jv = -c * pen.normal * pen.normal.transpose();

@@ -13,9 +13,12 @@ using nlohmann::json;
 
 Eigen::Vector2d TongueModel::position(const FiberPoint& p, const std::vector<Eigen::Vector2d>& x) const {
     switch (p.kind) {
-        case FiberPoint::Kind::node: return x[p.node];
-        case FiberPoint::Kind::fixed: return p.fixed_m;
-        case FiberPoint::Kind::embedded: break;
+        case FiberPoint::Kind::node:
+            return x[p.node];
+        case FiberPoint::Kind::fixed:
+            return p.fixed_m;
+        case FiberPoint::Kind::embedded:
+            break;
     }
     const auto& q = mesh.quads[p.element];
     const auto N = bilinearShape(p.xi, p.eta);
@@ -89,8 +92,8 @@ void readAnatomy(const json& j, TongueModel& m) {
     const json& aj = j.at("area_function");
     a.grid_area_scale = aj.value("area_scale", 1.0);
     for (const auto& gj : aj.at("grid"))
-        a.grid.push_back({point(gj.at("inner")), point(gj.at("outer")), gj.at("alpha").get<double>(),
-                          gj.at("beta").get<double>()});
+        a.grid.push_back(
+            {point(gj.at("inner")), point(gj.at("outer")), gj.at("alpha").get<double>(), gj.at("beta").get<double>()});
     if (aj.contains("larynx")) {
         const json& lj = aj.at("larynx");
         a.larynx_law = {lj.at("length_m").get<double>(), lj.at("alpha").get<double>(), lj.at("beta").get<double>()};
@@ -98,13 +101,14 @@ void readAnatomy(const json& j, TongueModel& m) {
     const auto& larynx = named(m.outlines, "larynx");  // front → rear: the glottis
     a.glottis_front_m = larynx.front();
     a.glottis_rear_m = larynx.back();
-    a.laryngopharynx_m = named(m.outlines, "anterior_laryngopharynx");  // top → larynx front
-    a.upper_wall_m = named(m.walls, "incisor_palate_velum_pharynx");    // incisor → pharynx
+    a.laryngopharynx_m = named(m.outlines, "anterior_laryngopharynx");     // top → larynx front
+    a.upper_wall_m = named(m.walls, "incisor_palate_velum_pharynx");       // incisor → pharynx
     a.lower_incisor_tip_m = named(m.walls, "lower_incisor_floor").back();  // floor → incisor tip
 }
 
 TongueModel fromJson(const json& j) {
-    if (j.at("format").get<std::string>() != "glossa-tongue-2d") throw std::invalid_argument("not a glossa-tongue-2d file");
+    if (j.at("format").get<std::string>() != "glossa-tongue-2d")
+        throw std::invalid_argument("not a glossa-tongue-2d file");
     TongueModel m;
     for (const auto& n : j.at("nodes")) m.mesh.nodes_m.push_back(point(n));
     const int nn = m.mesh.nodeCount();

@@ -43,7 +43,8 @@ std::vector<TongueMode> tongueModes(const TongueSimulation::Linearisation& lin) 
     std::vector<TongueMode> modes;
     for (int k = 0; k < a.rows(); ++k) {
         const double w2 = eig.eigenvalues()[k];
-        if (!(w2 > 0)) throw std::runtime_error("tongue modes: the stiffness is not positive definite (not a stable posture)");
+        if (!(w2 > 0))
+            throw std::runtime_error("tongue modes: the stiffness is not positive definite (not a stable posture)");
         const double w = std::sqrt(w2);
         const Eigen::VectorXd phi = s.asDiagonal() * eig.eigenvectors().col(k);  // φᵀMφ = 1
         modes.push_back({w / (2 * std::numbers::pi), phi.dot(lin.damping * phi) / (2 * w)});

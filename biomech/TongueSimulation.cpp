@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <stdexcept>
+#include <string>
 
 #include "glossa/InputError.h"
 
@@ -32,7 +32,8 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
     mass_ = body_.lumpedMass();
     std::vector<Eigen::Triplet<double>> entries;
     for (int c = 0; c < body_.pattern().outerSize(); ++c)
-        for (SparseMatrix::InnerIterator it(body_.pattern(), c); it; ++it) entries.emplace_back(it.row(), it.col(), 0.0);
+        for (SparseMatrix::InnerIterator it(body_.pattern(), c); it; ++it)
+            entries.emplace_back(it.row(), it.col(), 0.0);
     forces_.patternEntries(entries);
     pattern_.resize(body_.dofs(), body_.dofs());
     pattern_.setFromTriplets(entries.begin(), entries.end());
@@ -42,12 +43,16 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
     for (int n : model.fixed_nodes) fixed_[2 * n] = fixed_[2 * n + 1] = true;
     free_index_.assign(body_.dofs(), -1);
     for (int d = 0; d < body_.dofs(); ++d)
-        if (!fixed_[d]) { free_index_[d] = static_cast<int>(free_dofs_.size()); free_dofs_.push_back(d); }
+        if (!fixed_[d]) {
+            free_index_[d] = static_cast<int>(free_dofs_.size());
+            free_dofs_.push_back(d);
+        }
     stiffening_.assign(model.mesh.elementCount(), 1.0);
     // Index maps into the joint pattern, computed once.
     const SparseMatrix& fp = body_.pattern();
     for (int c = 0; c < fp.outerSize(); ++c)
-        for (SparseMatrix::InnerIterator it(fp, c); it; ++it) fem_slot_.push_back(sparseSlot(pattern_, it.row(), it.col()));
+        for (SparseMatrix::InnerIterator it(fp, c); it; ++it)
+            fem_slot_.push_back(sparseSlot(pattern_, it.row(), it.col()));
     for (int d = 0; d < body_.dofs(); ++d) diag_slot_.push_back(sparseSlot(pattern_, d, d));
     damping_k_ = pattern_;
     updateDamping(body_.referencePositions());
@@ -64,8 +69,10 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
 // (docs/tongue-model.md). Set at each step's start, as the stiffening is.
 void TongueSimulation::updateDamping(const Vector& x) {
     body_.setStiffening(stiffening_);
-    if (s_.tissue_damping == SimulationSettings::TissueDamping::material) body_.materialTangent(x, kint_);
-    else body_.restTangent(kint_);
+    if (s_.tissue_damping == SimulationSettings::TissueDamping::material)
+        body_.materialTangent(x, kint_);
+    else
+        body_.restTangent(kint_);
     double* d = damping_k_.valuePtr();
     std::fill(d, d + damping_k_.nonZeros(), 0.0);
     for (size_t k = 0; k < fem_slot_.size(); ++k) d[fem_slot_[k]] += kint_.valuePtr()[k];
@@ -154,8 +161,10 @@ void TongueSimulation::factorise(const std::vector<TongueForces::RankOne>& terms
 Vector TongueSimulation::solveNewton(const Vector& res) const {
     Eigen::Matrix<NewtonScalar, Eigen::Dynamic, 1> r(free_dofs_.size());
     for (size_t k = 0; k < free_dofs_.size(); ++k) r[k] = static_cast<NewtonScalar>(res[free_dofs_[k]]);
-    if (use_llt_) llt_.solveInPlace(r);
-    else r = lu_.solve(r).eval();
+    if (use_llt_)
+        llt_.solveInPlace(r);
+    else
+        r = lu_.solve(r).eval();
     Vector dx = Vector::Zero(res.size());
     for (size_t k = 0; k < free_dofs_.size(); ++k) dx[free_dofs_[k]] = r[k];
     return dx;
@@ -180,7 +189,8 @@ bool TongueSimulation::bdfResidual(const State& s0, const Bdf& c, const std::vec
     std::vector<TongueForces::RankOne> low_rank;
     Vector r;
     bool ok;
-    evaluate(xn, vn, lambda, r, jacobian ? &kx_ : nullptr, jacobian ? &kv_ : nullptr, jacobian ? &low_rank : nullptr, ok, bad);
+    evaluate(xn, vn, lambda, r, jacobian ? &kx_ : nullptr, jacobian ? &kv_ : nullptr, jacobian ? &low_rank : nullptr,
+             ok, bad);
     if (!ok) return false;
     res = r - mass_.cwiseProduct(an);  // = 0 at the solution
     for (int d = 0; d < body_.dofs(); ++d)
@@ -205,7 +215,7 @@ bool TongueSimulation::bdfResidual(const State& s0, const Bdf& c, const std::vec
 // times) until the residual's norm decreases (backtracking; Dennis & Schnabel 1996, §6.3).
 bool TongueSimulation::step(double h, const std::vector<double>& lambda, State& s, int& bad) {
     const State& s0 = s;
-    {   // Tissue stiffening follows the muscle forces with the step's start state (explicit in
+    {  // Tissue stiffening follows the muscle forces with the step's start state (explicit in
         // this one coupling), so that within the step Newton solves one fixed residual.
         Vector scratch = Vector::Zero(body_.dofs());
         forces_.add(s0.x, s0.v, lambda, scratch, nullptr, nullptr, nullptr, &stiffening_, nullptr);
@@ -219,7 +229,8 @@ bool TongueSimulation::step(double h, const std::vector<double>& lambda, State& 
     // A new factorisation when α₀ moved by more than the reuse ratio, when the previous step
     // converged slowly, when the corrections stop shrinking fast (the kept matrix has gone
     // stale: IDA's convergence-rate test), and every few iterations.
-    const bool stale = newton_a0_ <= 0 || c.a0 > newton_a0_ * s_.jacobian_reuse_ratio || c.a0 * s_.jacobian_reuse_ratio < newton_a0_;
+    const bool stale =
+        newton_a0_ <= 0 || c.a0 > newton_a0_ * s_.jacobian_reuse_ratio || c.a0 * s_.jacobian_reuse_ratio < newton_a0_;
     bool refresh = stale || slow_step_;
     Vector res, vn, an;
     if (!bdfResidual(s0, c, lambda, xn, refresh, res, vn, an, bad)) return false;
@@ -237,7 +248,10 @@ bool TongueSimulation::step(double h, const std::vector<double>& lambda, State& 
             if (ls == 4) return false;
             alpha *= 0.5;
         }
-        xn = xt; res = rt; vn = vt; an = at;
+        xn = xt;
+        res = rt;
+        vn = vt;
+        an = at;
         norm = rt.norm();
         int worst_dof = 0;
         const double dx_norm = alpha * dx.cwiseAbs().maxCoeff(&worst_dof);
@@ -252,8 +266,12 @@ bool TongueSimulation::step(double h, const std::vector<double>& lambda, State& 
         if (remaining < s_.newton_tolerance_m) {
             slow_step_ = it >= 4;
             s.error_m = 0.5 * (xn - predicted).cwiseAbs().maxCoeff();
-            s.x_prev = s0.x; s.v_prev = s0.v; s.h_prev = h;
-            s.x = xn; s.v = vn; s.a = an;
+            s.x_prev = s0.x;
+            s.v_prev = s0.v;
+            s.h_prev = h;
+            s.x = xn;
+            s.v = vn;
+            s.a = an;
             return true;
         }
         refresh = slow || (it + 1) % s_.jacobian_refresh == 0;
@@ -303,10 +321,12 @@ std::string TongueSimulation::failureMessage(double t, int inverted, const Vecto
     if (inverted >= 0) {
         Eigen::Vector2d c = Eigen::Vector2d::Zero();
         for (int a = 0; a < 4; ++a) c += 0.25 * x.segment<2>(2 * model_.mesh.quads[inverted][a]);
-        std::snprintf(buf, sizeof buf, "the tongue simulation failed at t = %.6f s: element %d inverted (at x = %.1f mm, y = %.1f mm)",
+        std::snprintf(buf, sizeof buf,
+                      "the tongue simulation failed at t = %.6f s: element %d inverted (at x = %.1f mm, y = %.1f mm)",
                       t, inverted, c.x() * 1e3, c.y() * 1e3);
     } else {
-        std::snprintf(buf, sizeof buf, "the tongue simulation failed at t = %.6f s: Newton did not converge "
+        std::snprintf(buf, sizeof buf,
+                      "the tongue simulation failed at t = %.6f s: Newton did not converge "
                       "(largest correction at node %d, x = %.1f mm, y = %.1f mm)",
                       t, stuck_node_, x[2 * stuck_node_] * 1e3, x[2 * stuck_node_ + 1] * 1e3);
     }

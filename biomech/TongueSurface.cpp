@@ -12,7 +12,10 @@ std::map<int, std::vector<int>> boundaryNeighbours(const Mesh& mesh) {
         for (int k = 0; k < 4; ++k) ++count[std::minmax(q[k], q[(k + 1) % 4])];
     std::map<int, std::vector<int>> next;
     for (const auto& [e, n] : count)
-        if (n == 1) { next[e.first].push_back(e.second); next[e.second].push_back(e.first); }
+        if (n == 1) {
+            next[e.first].push_back(e.second);
+            next[e.second].push_back(e.first);
+        }
     return next;
 }
 
@@ -45,7 +48,10 @@ TongueSurface findTongueSurface(const Mesh& mesh) {
                 int best = tip;
                 double best_d = 1e9;
                 for (size_t i = path.size() - 1; i > 0; --i) {
-                    if (std::abs(acc - arc_m) < best_d) { best_d = std::abs(acc - arc_m); best = path[i]; }
+                    if (std::abs(acc - arc_m) < best_d) {
+                        best_d = std::abs(acc - arc_m);
+                        best = path[i];
+                    }
                     acc += (X[path[i]] - X[path[i - 1]]).norm();
                 }
                 return best;

@@ -91,11 +91,13 @@ struct Segmenter {
     std::vector<Span> spans;
 
     double lowestBetween(size_t a, size_t b) const {  // a ≤ b: the index of the lowest sample
-        return static_cast<double>(std::min_element(s.begin() + static_cast<long>(a), s.begin() + static_cast<long>(b) + 1) - s.begin());
+        return static_cast<double>(
+            std::min_element(s.begin() + static_cast<long>(a), s.begin() + static_cast<long>(b) + 1) - s.begin());
     }
 
     void split(size_t lo, size_t hi) {  // the samples lo..hi, inclusive
-        const auto first = std::lower_bound(peaks.begin(), peaks.end(), lo), last = std::upper_bound(peaks.begin(), peaks.end(), hi);
+        const auto first = std::lower_bound(peaks.begin(), peaks.end(), lo),
+                   last = std::upper_bound(peaks.begin(), peaks.end(), hi);
         if (first >= last) return;
         const size_t top = *std::max_element(first, last, [&](size_t a, size_t b) { return s[a] < s[b]; });
         if (s[top] < floor_m_s) return;
@@ -104,8 +106,10 @@ struct Segmenter {
         while (i > lo && s[i - 1] >= threshold) --i;
         while (j < hi && s[j + 1] >= threshold) ++j;
         const bool left_open = i == lo && s[lo] >= threshold, right_open = j == hi && s[hi] >= threshold;
-        const double on = left_open ? lowestBetween(lo, *first) : static_cast<double>(i - 1) + (threshold - s[i - 1]) / (s[i] - s[i - 1]);
-        const double off = right_open ? lowestBetween(*(last - 1), hi) : static_cast<double>(j + 1) - (threshold - s[j + 1]) / (s[j] - s[j + 1]);
+        const double on = left_open ? lowestBetween(lo, *first)
+                                    : static_cast<double>(i - 1) + (threshold - s[i - 1]) / (s[i] - s[i - 1]);
+        const double off = right_open ? lowestBetween(*(last - 1), hi)
+                                      : static_cast<double>(j + 1) - (threshold - s[j + 1]) / (s[j] - s[j + 1]);
         if (!(left_open && lo == 0) && !(right_open && hi == s.size() - 1)) spans.push_back({on, off, top});
         if (!left_open) split(lo, i - 1);
         if (!right_open) split(j + 1, hi);
@@ -113,8 +117,9 @@ struct Segmenter {
 };
 
 // The measures of one movement.
-Movement measure(const Span& sp, const std::vector<double>& s, const std::vector<size_t>& peaks, const std::vector<double>& x,
-                 const std::vector<double>& y, double t0_s, double dt_s, const MovementSettings& set) {
+Movement measure(const Span& sp, const std::vector<double>& s, const std::vector<size_t>& peaks,
+                 const std::vector<double>& x, const std::vector<double>& y, double t0_s, double dt_s,
+                 const MovementSettings& set) {
     Movement mv;
     const size_t top = sp.top;
     // Peak by the parabola through the top sample and its neighbours (sub-sample time and height).

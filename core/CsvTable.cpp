@@ -61,9 +61,7 @@ std::string readTextFile(const std::string& path) {
     return ss.str();
 }
 
-static bool looksBinary(std::string_view text) {
-    return text.find('\0') != std::string_view::npos;
-}
+static bool looksBinary(std::string_view text) { return text.find('\0') != std::string_view::npos; }
 
 CsvTable parseCsvTable(std::string_view text, const std::string& name) {
     CsvTable t;
@@ -88,13 +86,15 @@ CsvTable parseCsvTable(std::string_view text, const std::string& name) {
             continue;
         }
         if (fields.size() != t.columns.size())
-            throw InputError(name, line_no, "expected " + std::to_string(t.columns.size()) +
-                                                " fields, found " + std::to_string(fields.size()));
+            throw InputError(
+                name, line_no,
+                "expected " + std::to_string(t.columns.size()) + " fields, found " + std::to_string(fields.size()));
         std::vector<double> row(fields.size());
         for (size_t j = 0; j < fields.size(); ++j)
             if (!parseFiniteDouble(fields[j], row[j]))
-                throw InputError(name, line_no, "'" + std::string(fields[j]) + "' in column '" +
-                                                    t.columns[j] + "' is not a finite number");
+                throw InputError(
+                    name, line_no,
+                    "'" + std::string(fields[j]) + "' in column '" + t.columns[j] + "' is not a finite number");
         t.rows.push_back(std::move(row));
         t.row_lines.push_back(line_no);
     }

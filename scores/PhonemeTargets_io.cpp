@@ -20,8 +20,9 @@ double number(const toml::node& n, const std::string& file, const std::string& w
     const auto v = n.value<double>();
     if (!v || !std::isfinite(*v)) throw InputError(file, lineOf(n), what + " must be a number");
     if (*v < lo || *v > hi)
-        throw InputError(file, lineOf(n), what + " = " + std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " +
-                                               std::to_string(hi) + "]");
+        throw InputError(
+            file, lineOf(n),
+            what + " = " + std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return *v;
 }
 
@@ -33,22 +34,33 @@ PhonemeTarget readPhoneme(const toml::table& t, const std::string& file) {
             const toml::table* lt = node.as_table();
             if (!lt) throw InputError(file, lineOf(node), "lambda_mm must be a table of muscle = mm");
             for (const auto& [m, v] : *lt)
-                p.lambda_offset_m[std::string(m.str())] = 1e-3 * number(v, file, "λ offset of " + std::string(m.str()), -100, 100);
-        } else if (k == "lip_height_mm") p.lips.opening_height_m = 1e-3 * number(node, file, k, 0, 40);
-        else if (k == "lip_width_mm") p.lips.opening_width_m = 1e-3 * number(node, file, k, 1, 80);
-        else if (k == "lip_length_mm") p.lips.length_m = 1e-3 * number(node, file, k, 2, 40);
-        else if (k == "aspiration_ms") p.aspiration_s = 1e-3 * number(node, file, k, 0, 200);
+                p.lambda_offset_m[std::string(m.str())] =
+                    1e-3 * number(v, file, "λ offset of " + std::string(m.str()), -100, 100);
+        } else if (k == "lip_height_mm")
+            p.lips.opening_height_m = 1e-3 * number(node, file, k, 0, 40);
+        else if (k == "lip_width_mm")
+            p.lips.opening_width_m = 1e-3 * number(node, file, k, 1, 80);
+        else if (k == "lip_length_mm")
+            p.lips.length_m = 1e-3 * number(node, file, k, 2, 40);
+        else if (k == "aspiration_ms")
+            p.aspiration_s = 1e-3 * number(node, file, k, 0, 200);
         else if (k == "stop") {
             if (!node.is_boolean()) throw InputError(file, lineOf(node), "stop must be true or false");
             p.stop = node.value_or(false);
         } else if (k == "glottis") {
             const std::string g = node.value_or(std::string());
-            if (g == "voiced") p.glottis = Glottis::voiced;
-            else if (g == "voiceless") p.glottis = Glottis::voiceless;
-            else if (g == "silent") p.glottis = Glottis::silent;
-            else throw InputError(file, lineOf(node), "glottis must be \"voiced\", \"voiceless\" or \"silent\"");
-        } else if (k == "source") p.source = node.value_or(std::string());
-        else throw InputError(file, lineOf(node), "unknown key '" + k + "'");
+            if (g == "voiced")
+                p.glottis = Glottis::voiced;
+            else if (g == "voiceless")
+                p.glottis = Glottis::voiceless;
+            else if (g == "silent")
+                p.glottis = Glottis::silent;
+            else
+                throw InputError(file, lineOf(node), "glottis must be \"voiced\", \"voiceless\" or \"silent\"");
+        } else if (k == "source")
+            p.source = node.value_or(std::string());
+        else
+            throw InputError(file, lineOf(node), "unknown key '" + k + "'");
     }
     return p;
 }
@@ -56,10 +68,14 @@ PhonemeTarget readPhoneme(const toml::table& t, const std::string& file) {
 void readTiming(const toml::table& t, const std::string& file, CommandTiming& c) {
     for (const auto& [key, node] : t) {
         const std::string k(key.str());
-        if (k == "transition_ms") c.transition_s = 1e-3 * number(node, file, k, 1, 1000);
-        else if (k == "lead_ms") c.lead_s = 1e-3 * number(node, file, k, -200, 200);
-        else if (k == "voicing_ramp_ms") c.voicing_ramp_s = 1e-3 * number(node, file, k, 1, 100);
-        else throw InputError(file, lineOf(node), "unknown key '" + k + "' in [timing]");
+        if (k == "transition_ms")
+            c.transition_s = 1e-3 * number(node, file, k, 1, 1000);
+        else if (k == "lead_ms")
+            c.lead_s = 1e-3 * number(node, file, k, -200, 200);
+        else if (k == "voicing_ramp_ms")
+            c.voicing_ramp_s = 1e-3 * number(node, file, k, 1, 100);
+        else
+            throw InputError(file, lineOf(node), "unknown key '" + k + "' in [timing]");
     }
 }
 
@@ -90,8 +106,12 @@ TargetTable parseTargetTable(const std::string& text, const std::string& name) {
         const std::string k(key.str());
         const toml::table* t = node.as_table();
         if (!t) throw InputError(name, lineOf(node), "'" + k + "' must be a table");
-        if (k == "timing") { readTiming(*t, name, table.timing); continue; }
-        if (k != "phoneme") throw InputError(name, lineOf(node), "unknown table [" + k + "] (expected [timing] or [phoneme.X])");
+        if (k == "timing") {
+            readTiming(*t, name, table.timing);
+            continue;
+        }
+        if (k != "phoneme")
+            throw InputError(name, lineOf(node), "unknown table [" + k + "] (expected [timing] or [phoneme.X])");
         for (const auto& [pk, pn] : *t) {
             const std::string ph = canonicalPhoneme(std::string(pk.str()));
             if (ph.empty()) throw InputError(name, lineOf(pn), "unknown phoneme '" + std::string(pk.str()) + "'");

@@ -34,12 +34,14 @@ void validate(const Score& s) {
         }
     }
     for (const PitchPoint& p : s.pitch)
-        if (p.time_s > s.segments.back().end_s + kTimeTolerance_s) throw InputError(s.file, p.line, "pitch point after the score's end");
+        if (p.time_s > s.segments.back().end_s + kTimeTolerance_s)
+            throw InputError(s.file, p.line, "pitch point after the score's end");
 }
 
 double number(const std::string& field, const std::string& file, int line, const char* what) {
     double v;
-    if (!parseFiniteDouble(field, v)) throw InputError(file, line, std::string("'") + field + "' is not a number (" + what + ")");
+    if (!parseFiniteDouble(field, v))
+        throw InputError(file, line, std::string("'") + field + "' is not a number (" + what + ")");
     return v;
 }
 
@@ -60,7 +62,8 @@ Score parseText(const std::string& text, const std::string& name) {
             const PitchPoint p{number(f[1], name, line, "time"), number(f[2], name, line, "F0"), line};
             if (p.time_s < 0) throw InputError(name, line, "negative time");
             if (!(p.f0_hz >= 40 && p.f0_hz <= 800)) throw InputError(name, line, "F0 must be within 40..800 Hz");
-            if (!s.pitch.empty() && p.time_s <= s.pitch.back().time_s) throw InputError(name, line, "pitch times must increase");
+            if (!s.pitch.empty() && p.time_s <= s.pitch.back().time_s)
+                throw InputError(name, line, "pitch times must increase");
             s.pitch.push_back(p);
             continue;
         }
@@ -94,7 +97,8 @@ Score scoreFromTiers(const std::vector<TextGridTier>& tiers, const std::string& 
             for (const TextGridItem& it : t.items) {
                 const double hz = number(it.text, name, it.line, "F0 in Hz");
                 if (!(hz >= 40 && hz <= 800)) throw InputError(name, it.line, "F0 must be within 40..800 Hz");
-                if (!s.pitch.empty() && it.xmin_s <= s.pitch.back().time_s) throw InputError(name, it.line, "pitch times must increase");
+                if (!s.pitch.empty() && it.xmin_s <= s.pitch.back().time_s)
+                    throw InputError(name, it.line, "pitch times must increase");
                 s.pitch.push_back({it.xmin_s, hz, it.line});
             }
     return s;
@@ -104,9 +108,9 @@ Score scoreFromTiers(const std::vector<TextGridTier>& tiers, const std::string& 
 
 std::string canonicalPhoneme(const std::string& w) {
     static const std::map<std::string, std::string> table = {
-        {"i", "i"}, {"e", "e"}, {"E", "E"}, {"ɛ", "E"}, {"a", "a"}, {"O", "O"}, {"ɔ", "O"}, {"o", "o"},
-        {"u", "u"}, {"y", "y"}, {"2", "2"}, {"ø", "2"}, {"9", "9"}, {"œ", "9"}, {"@", "@"}, {"ə", "@"},
-        {"k", "k"}, {"g", "g"}, {"ɡ", "g"}, {"_", "_"}};
+        {"i", "i"}, {"e", "e"}, {"E", "E"}, {"ɛ", "E"}, {"a", "a"}, {"O", "O"}, {"ɔ", "O"},
+        {"o", "o"}, {"u", "u"}, {"y", "y"}, {"2", "2"}, {"ø", "2"}, {"9", "9"}, {"œ", "9"},
+        {"@", "@"}, {"ə", "@"}, {"k", "k"}, {"g", "g"}, {"ɡ", "g"}, {"_", "_"}};
     const auto it = table.find(w);
     return it == table.end() ? std::string() : it->second;
 }
@@ -114,7 +118,7 @@ std::string canonicalPhoneme(const std::string& w) {
 Score parseScore(const std::string& text, const std::string& name) {
     if (text.find('\0') != std::string::npos) throw InputError(name, 1, "not a text file (contains NUL bytes)");
     const bool textgrid = looksLikeTextGrid(text);
-    Score s = !textgrid              ? parseText(text, name)
+    Score s = !textgrid               ? parseText(text, name)
               : isShortTextGrid(text) ? scoreFromTiers(readShortTextGridTiers(text, name), name)
                                       : scoreFromTiers(parseTextGridTiers(text, name), name);
     validate(s);
@@ -124,27 +128,28 @@ Score parseScore(const std::string& text, const std::string& name) {
 Score readScore(const std::string& path) { return parseScore(readTextFile(path), path); }
 
 std::string ipaPhoneme(const std::string& x) {
-    static const std::map<std::string, std::string> table = {
-        {"E", "ɛ"}, {"O", "ɔ"}, {"2", "ø"}, {"9", "œ"}, {"@", "ə"}, {"_", ""}};
+    static const std::map<std::string, std::string> table = {{"E", "ɛ"}, {"O", "ɔ"}, {"2", "ø"},
+                                                             {"9", "œ"}, {"@", "ə"}, {"_", ""}};
     const auto it = table.find(x);
     return it == table.end() ? x : it->second;
 }
-
 
 std::string formatTextGrid(const std::vector<Segment>& segments, double xmin_s, double xmax_s,
                            const std::vector<PitchPoint>& pitch) {
     std::ostringstream o;
     const std::string a = shortest(xmin_s), b = shortest(xmax_s);
     o << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = " << a << "\nxmax = " << b
-      << "\ntiers? <exists>\nsize = " << (pitch.empty() ? 1 : 2) << "\nitem []:\n    item [1]:\n        class = \"IntervalTier\"\n"
+      << "\ntiers? <exists>\nsize = " << (pitch.empty() ? 1 : 2)
+      << "\nitem []:\n    item [1]:\n        class = \"IntervalTier\"\n"
       << "        name = \"phones\"\n        xmin = " << a << "\n        xmax = " << b
       << "\n        intervals: size = " << segments.size() << "\n";
     for (size_t i = 0; i < segments.size(); ++i)
         o << "        intervals [" << i + 1 << "]:\n            xmin = " << shortest(segments[i].start_s)
-          << "\n            xmax = " << shortest(segments[i].end_s) << "\n            text = \"" << ipaPhoneme(segments[i].phoneme) << "\"\n";
+          << "\n            xmax = " << shortest(segments[i].end_s) << "\n            text = \""
+          << ipaPhoneme(segments[i].phoneme) << "\"\n";
     if (!pitch.empty()) {
-        o << "    item [2]:\n        class = \"TextTier\"\n        name = \"f0\"\n        xmin = " << a << "\n        xmax = " << b
-          << "\n        points: size = " << pitch.size() << "\n";
+        o << "    item [2]:\n        class = \"TextTier\"\n        name = \"f0\"\n        xmin = " << a
+          << "\n        xmax = " << b << "\n        points: size = " << pitch.size() << "\n";
         for (size_t i = 0; i < pitch.size(); ++i)
             o << "        points [" << i + 1 << "]:\n            number = " << shortest(pitch[i].time_s)
               << "\n            mark = \"" << shortest(pitch[i].f0_hz) << "\"\n";

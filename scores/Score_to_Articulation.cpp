@@ -18,9 +18,14 @@ struct Ramps {
 
     void rampTo(double start, double duration, const std::vector<double>& target) {
         const std::vector<double> from = interpolateRows(t, v, start);
-        while (!t.empty() && t.back() >= start - 1e-12) { t.pop_back(); v.pop_back(); }
-        t.push_back(start); v.push_back(from);
-        t.push_back(start + duration); v.push_back(target);
+        while (!t.empty() && t.back() >= start - 1e-12) {
+            t.pop_back();
+            v.pop_back();
+        }
+        t.push_back(start);
+        v.push_back(from);
+        t.push_back(start + duration);
+        v.push_back(target);
     }
 };
 
@@ -84,7 +89,8 @@ std::vector<GlottalPoint> glottalPlan(const std::vector<Segment>& segs, const Ta
 
 void ArticulationSettings::validate() const {
     if (!(rate > 0 && rate <= 10)) throw std::invalid_argument("the rate must be in (0, 10]");
-    if (!(default_f0_start_hz > 20 && default_f0_end_hz > 20)) throw std::invalid_argument("default F0 must exceed 20 Hz");
+    if (!(default_f0_start_hz > 20 && default_f0_end_hz > 20))
+        throw std::invalid_argument("default F0 must exceed 20 Hz");
 }
 
 LipTube Articulation::lipsAt(double t) const {

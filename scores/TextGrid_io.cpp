@@ -22,7 +22,8 @@ std::string value(const std::string& l) {
 
 double number(const std::string& field, const std::string& file, int line, const char* what) {
     double v;
-    if (!parseFiniteDouble(field, v)) throw InputError(file, line, std::string("'") + field + "' is not a number (" + what + ")");
+    if (!parseFiniteDouble(field, v))
+        throw InputError(file, line, std::string("'") + field + "' is not a number (" + what + ")");
     return v;
 }
 
@@ -40,16 +41,26 @@ std::vector<TextGridTier> parseTextGridTiers(const std::string& text, const std:
     TextGridItem current;
     for (int line = 1; std::getline(in, raw); ++line) {
         const std::string l(trim(raw));
-        if (l.rfind("item [", 0) == 0 && l.find("]:") != std::string::npos) { tiers.push_back({}); declared.push_back({-1, 0}); }
-        else if (tiers.empty()) continue;
-        else if (l.rfind("class =", 0) == 0) tiers.back().tier_class = value(l);
-        else if (l.rfind("name =", 0) == 0) tiers.back().name = value(l);
+        if (l.rfind("item [", 0) == 0 && l.find("]:") != std::string::npos) {
+            tiers.push_back({});
+            declared.push_back({-1, 0});
+        } else if (tiers.empty())
+            continue;
+        else if (l.rfind("class =", 0) == 0)
+            tiers.back().tier_class = value(l);
+        else if (l.rfind("name =", 0) == 0)
+            tiers.back().name = value(l);
         else if (l.rfind("intervals: size =", 0) == 0 || l.rfind("points: size =", 0) == 0)
             declared.back() = {number(value(l), name, line, "count"), line};
-        else if (l.rfind("intervals [", 0) == 0 || l.rfind("points [", 0) == 0) { current = TextGridItem{}; current.line = line; }
-        else if (l.rfind("xmin =", 0) == 0 && current.line) current.xmin_s = number(value(l), name, line, "xmin");
-        else if (l.rfind("xmax =", 0) == 0 && current.line) current.xmax_s = number(value(l), name, line, "xmax");
-        else if (l.rfind("number =", 0) == 0 && current.line) current.xmin_s = current.xmax_s = number(value(l), name, line, "time");
+        else if (l.rfind("intervals [", 0) == 0 || l.rfind("points [", 0) == 0) {
+            current = TextGridItem{};
+            current.line = line;
+        } else if (l.rfind("xmin =", 0) == 0 && current.line)
+            current.xmin_s = number(value(l), name, line, "xmin");
+        else if (l.rfind("xmax =", 0) == 0 && current.line)
+            current.xmax_s = number(value(l), name, line, "xmax");
+        else if (l.rfind("number =", 0) == 0 && current.line)
+            current.xmin_s = current.xmax_s = number(value(l), name, line, "time");
         else if ((l.rfind("text =", 0) == 0 || l.rfind("mark =", 0) == 0) && current.line) {
             current.text = value(l);
             current.line = line;
@@ -61,15 +72,17 @@ std::vector<TextGridTier> parseTextGridTiers(const std::string& text, const std:
         if (declared[t].first >= 0 && declared[t].first != static_cast<double>(tiers[t].items.size())) {
             char count[32];
             std::snprintf(count, sizeof count, "%.15g", declared[t].first);
-            throw InputError(name, declared[t].second, "the tier announces " + std::string(count) + " items, the file holds " +
-                                                           std::to_string(tiers[t].items.size()));
+            throw InputError(name, declared[t].second,
+                             "the tier announces " + std::string(count) + " items, the file holds " +
+                                 std::to_string(tiers[t].items.size()));
         }
     return tiers;
 }
 
 TextGridTier readIntervalTier(const std::string& path, const std::string& tier) {
     const std::string text = readTextFile(path);
-    if (!looksLikeTextGrid(text)) throw InputError(path, 1, "not a Praat TextGrid (no `File type = \"ooTextFile\"` header)");
+    if (!looksLikeTextGrid(text))
+        throw InputError(path, 1, "not a Praat TextGrid (no `File type = \"ooTextFile\"` header)");
     const std::vector<TextGridTier> tiers = parseTextGridTiers(text, path);
     const TextGridTier* chosen = nullptr;
     std::string names;
@@ -78,12 +91,16 @@ TextGridTier readIntervalTier(const std::string& path, const std::string& tier) 
         names += (names.empty() ? "'" : ", '") + t.name + "'";
         if (!chosen && (tier.empty() || t.name == tier)) chosen = &t;
     }
-    if (!chosen && tier.empty()) throw InputError(path, 0, "the TextGrid has no interval tier (in Praat's long text format)");
-    if (!chosen) throw InputError(path, 0, "no interval tier '" + tier + "' (interval tiers: " + (names.empty() ? "none" : names) + ")");
+    if (!chosen && tier.empty())
+        throw InputError(path, 0, "the TextGrid has no interval tier (in Praat's long text format)");
+    if (!chosen)
+        throw InputError(path, 0,
+                         "no interval tier '" + tier + "' (interval tiers: " + (names.empty() ? "none" : names) + ")");
     for (size_t i = 0; i < chosen->items.size(); ++i) {
         const TextGridItem& it = chosen->items[i];
         if (!(it.xmax_s > it.xmin_s)) throw InputError(path, it.line, "an interval must end after it starts");
-        if (i > 0 && it.xmin_s < chosen->items[i - 1].xmax_s - 1e-9) throw InputError(path, it.line, "overlaps the previous interval");
+        if (i > 0 && it.xmin_s < chosen->items[i - 1].xmax_s - 1e-9)
+            throw InputError(path, it.line, "overlaps the previous interval");
     }
     return *chosen;
 }

@@ -23,16 +23,30 @@ std::vector<Token> tokenize(const std::string& text, const std::string& name) {
     int line = 1;
     for (size_t i = 0; i < text.size();) {
         const char c = text[i];
-        if (c == '\n') { ++line; ++i; continue; }
-        if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+        if (c == '\n') {
+            ++line;
+            ++i;
+            continue;
+        }
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            ++i;
+            continue;
+        }
         Token t;
         t.line = line;
         if (c == '"') {
             t.quoted = true;
             for (++i;; ++i) {
                 if (i >= text.size()) throw InputError(name, t.line, "unterminated string");
-                if (text[i] == '"' && i + 1 < text.size() && text[i + 1] == '"') { t.text += '"'; ++i; continue; }
-                if (text[i] == '"') { ++i; break; }
+                if (text[i] == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+                    t.text += '"';
+                    ++i;
+                    continue;
+                }
+                if (text[i] == '"') {
+                    ++i;
+                    break;
+                }
                 if (text[i] == '\n') ++line;
                 t.text += text[i];
             }
@@ -50,7 +64,8 @@ public:
 
     const Token& next(const char* what) {
         if (pos_ >= tokens_.size())
-            throw InputError(name_, tokens_.empty() ? 0 : tokens_.back().line, std::string("the file ends before ") + what);
+            throw InputError(name_, tokens_.empty() ? 0 : tokens_.back().line,
+                             std::string("the file ends before ") + what);
         return tokens_[pos_++];
     }
     std::string string(const char* what) {
@@ -69,7 +84,8 @@ public:
         const int line = pos_ < tokens_.size() ? tokens_[pos_].line : 0;
         const double v = number(what);
         // Each item takes at least two values: a count beyond that is a corrupt file, not a reason to allocate.
-        if (v < 0 || v > static_cast<double>(tokens_.size() - pos_) / 2 || v != std::floor(v))  // range first: no cast of 1e93
+        if (v < 0 || v > static_cast<double>(tokens_.size() - pos_) / 2 ||
+            v != std::floor(v))  // range first: no cast of 1e93
             throw InputError(name_, line, std::string("bad ") + what);
         return static_cast<long>(v);
     }
@@ -106,7 +122,8 @@ std::vector<TextGridTier> readShortTextGridTiers(const std::string& text, const 
         const int class_line = in.line();
         tier.tier_class = in.string("tier class");
         const bool points = tier.tier_class == "TextTier";
-        if (!points && tier.tier_class != "IntervalTier") throw InputError(name, class_line, "unknown tier class '" + tier.tier_class + "'");
+        if (!points && tier.tier_class != "IntervalTier")
+            throw InputError(name, class_line, "unknown tier class '" + tier.tier_class + "'");
         tier.name = in.string("tier name");
         in.number("tier xmin");
         in.number("tier xmax");

@@ -11,7 +11,8 @@ namespace glossa::synth {
 // Minimises `cost` from p within [lo, hi] with the given initial step and evaluation budget;
 // stops quietly when rounding limits progress (the best point seen is the caller's to keep).
 inline void minimiseBobyqa(std::vector<double> p, const std::vector<double>& lo, const std::vector<double>& hi,
-                           double initial_step, int max_evaluations, std::function<double(const std::vector<double>&)> cost) {
+                           double initial_step, int max_evaluations,
+                           std::function<double(const std::vector<double>&)> cost) {
     nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(p.size()));
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);

@@ -38,7 +38,8 @@ Expectation readExpectation(const toml::table& t, const std::string& file) {
             e.occurrence = static_cast<int>(*v);
         } else if (k == "source") {
             e.source = node.value_or(std::string());
-            if (e.source != "audio" && e.source != "area") throw InputError(file, lineOf(node), "source must be \"audio\" or \"area\"");
+            if (e.source != "audio" && e.source != "area")
+                throw InputError(file, lineOf(node), "source must be \"audio\" or \"area\"");
         } else if (k == "closure") {
             if (!node.is_boolean()) throw InputError(file, lineOf(node), "closure must be true or false");
             e.closure = node.value_or(false) ? 1 : 0;
@@ -46,14 +47,16 @@ Expectation readExpectation(const toml::table& t, const std::string& file) {
             const toml::array* a = node.as_array();
             const auto lo = a && a->size() == 2 ? (*a)[0].value<double>() : std::nullopt;
             const auto hi = a && a->size() == 2 ? (*a)[1].value<double>() : std::nullopt;
-            if (!lo || !hi || !(*lo >= 0 && *lo <= *hi)) throw InputError(file, lineOf(node), k + " must be [lo, hi] with 0 ≤ lo ≤ hi (Hz)");
+            if (!lo || !hi || !(*lo >= 0 && *lo <= *hi))
+                throw InputError(file, lineOf(node), k + " must be [lo, hi] with 0 ≤ lo ≤ hi (Hz)");
             e.formants.push_back({k[1] - '0', *lo, *hi});
         } else {
             throw InputError(file, lineOf(node), "unknown key '" + k + "' in [[case.expect]]");
         }
     }
     if (e.segment.empty()) throw InputError(file, e.line, "an expectation needs a segment");
-    if (e.formants.empty() && e.closure < 0) throw InputError(file, e.line, "an expectation needs F1_hz…F4_hz or closure");
+    if (e.formants.empty() && e.closure < 0)
+        throw InputError(file, e.line, "an expectation needs F1_hz…F4_hz or closure");
     return e;
 }
 
@@ -62,16 +65,19 @@ CheckCase readCase(const toml::table& t, const std::string& file) {
     c.line = lineOf(t);
     for (const auto& [key, node] : t) {
         const std::string k(key.str());
-        if (k == "name") c.name = node.value_or(std::string());
+        if (k == "name")
+            c.name = node.value_or(std::string());
         else if (k == "score") {
             const std::string s = node.value_or(std::string());
             if (s.empty()) throw InputError(file, lineOf(node), "score must be a file name");
             const std::filesystem::path p = std::filesystem::path(file).parent_path() / s;
-            if (!std::filesystem::is_regular_file(p)) throw InputError(file, lineOf(node), "score '" + s + "' not found (" + p.string() + ")");
+            if (!std::filesystem::is_regular_file(p))
+                throw InputError(file, lineOf(node), "score '" + s + "' not found (" + p.string() + ")");
             c.score = p.string();
         } else if (k == "rate") {
             const auto v = node.value<double>();
-            if (!v || !(*v >= 0.1 && *v <= 10)) throw InputError(file, lineOf(node), "rate must be a number in [0.1, 10]");
+            if (!v || !(*v >= 0.1 && *v <= 10))
+                throw InputError(file, lineOf(node), "rate must be a number in [0.1, 10]");
             c.rate = *v;
         } else if (k == "expect") {
             const toml::array* a = node.as_array();
@@ -142,22 +148,25 @@ CheckSuite parseCheckSuite(const std::string& text, const std::string& path) {
     s.file = path;
     for (const auto& [key, node] : doc) {
         if (key.str() != "case" || !node.is_array_of_tables())
-            throw InputError(path, lineOf(node), "unknown key '" + std::string(key.str()) + "' (a suite holds [[case]] tables)");
+            throw InputError(path, lineOf(node),
+                             "unknown key '" + std::string(key.str()) + "' (a suite holds [[case]] tables)");
         for (const auto& cn : *node.as_array()) s.cases.push_back(readCase(*cn.as_table(), path));
     }
     if (s.cases.empty()) throw InputError(path, 0, "the suite has no [[case]]");
     return s;
 }
 
-std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score, const scores::TargetTable& targets,
-                                      const biomech::TongueModel& model) {
+std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
+                                      const scores::TargetTable& targets, const biomech::TongueModel& model) {
     const auto t_start = std::chrono::steady_clock::now();
     SpeechSettings s;
     s.articulation.rate = c.rate;
-    s.formants = std::any_of(c.expect.begin(), c.expect.end(), [](const Expectation& e) { return e.source == "area" && !e.formants.empty(); });
+    s.formants = std::any_of(c.expect.begin(), c.expect.end(),
+                             [](const Expectation& e) { return e.source == "area" && !e.formants.empty(); });
     const Speech sp = scoreToSpeech(score, targets, model, s);
     acoustics::FormantTrack track;
-    if (std::any_of(c.expect.begin(), c.expect.end(), [](const Expectation& e) { return e.source == "audio" && !e.formants.empty(); }))
+    if (std::any_of(c.expect.begin(), c.expect.end(),
+                    [](const Expectation& e) { return e.source == "audio" && !e.formants.empty(); }))
         track = acoustics::soundToFormants(sp.sound);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     std::vector<CheckResult> out;
@@ -175,7 +184,8 @@ std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& s
             for (const auto& [a, b] : w) {
                 if (e.source == "area") {
                     for (size_t k = 0; k < sp.areas.time_s.size(); ++k)
-                        if (sp.areas.time_s[k] >= a && sp.areas.time_s[k] <= b && sp.formants[k].size() >= static_cast<size_t>(r.formant))
+                        if (sp.areas.time_s[k] >= a && sp.areas.time_s[k] <= b &&
+                            sp.formants[k].size() >= static_cast<size_t>(r.formant))
                             v.push_back(sp.formants[k][r.formant - 1].frequency_hz);
                 } else {
                     for (const auto& f : track.frames)
@@ -186,14 +196,15 @@ std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& s
             const double m = median(v);
             std::string what = where;
             what.append(" F").append(std::to_string(r.formant)).append("_hz (").append(e.source).append(")");
-            out.push_back({c.name, what, m >= r.lo && m <= r.hi, m, std::isfinite(m) ? fmt(m) : "none", range(r.lo, r.hi), 0});
+            out.push_back(
+                {c.name, what, m >= r.lo && m <= r.hi, m, std::isfinite(m) ? fmt(m) : "none", range(r.lo, r.hi), 0});
         }
         if (e.closure >= 0) {
             bool all = !segs.empty();
-            for (const auto& sg : segs)
-                all = all && occluded(sp, sg.start_s, sg.end_s) == (e.closure == 1);
+            for (const auto& sg : segs) all = all && occluded(sp, sg.start_s, sg.end_s) == (e.closure == 1);
             const bool found = all == (e.closure == 1);
-            out.push_back({c.name, where + " closure", all, found ? 1.0 : 0.0, found ? "true" : "false", e.closure ? "true" : "false", 0});
+            out.push_back({c.name, where + " closure", all, found ? 1.0 : 0.0, found ? "true" : "false",
+                           e.closure ? "true" : "false", 0});
         }
     }
     if (!out.empty()) out.front().seconds = seconds;
@@ -204,24 +215,36 @@ std::string formatJUnit(const std::string& suite_name, const std::vector<CheckRe
     auto esc = [](const std::string& s) {
         std::string o;
         for (char ch : s) {
-            if (ch == '&') o += "&amp;";
-            else if (ch == '<') o += "&lt;";
-            else if (ch == '>') o += "&gt;";
-            else if (ch == '"') o += "&quot;";
-            else o += ch;
+            if (ch == '&')
+                o += "&amp;";
+            else if (ch == '<')
+                o += "&lt;";
+            else if (ch == '>')
+                o += "&gt;";
+            else if (ch == '"')
+                o += "&quot;";
+            else
+                o += ch;
         }
         return o;
     };
     int failures = 0;
     double total = 0;
-    for (const auto& r : results) { failures += !r.pass; total += r.seconds; }
-    std::ostringstream o;
-    o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"" << esc(suite_name) << "\" tests=\"" << results.size()
-      << "\" failures=\"" << failures << "\" time=\"" << total << "\">\n";
     for (const auto& r : results) {
-        o << "  <testcase classname=\"" << esc(r.case_name) << "\" name=\"" << esc(r.what) << "\" time=\"" << r.seconds << "\"";
-        if (r.pass) o << "/>\n";
-        else o << ">\n    <failure message=\"measured " << esc(r.measured_text) << ", expected " << esc(r.expected) << "\"/>\n  </testcase>\n";
+        failures += !r.pass;
+        total += r.seconds;
+    }
+    std::ostringstream o;
+    o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"" << esc(suite_name) << "\" tests=\""
+      << results.size() << "\" failures=\"" << failures << "\" time=\"" << total << "\">\n";
+    for (const auto& r : results) {
+        o << "  <testcase classname=\"" << esc(r.case_name) << "\" name=\"" << esc(r.what) << "\" time=\"" << r.seconds
+          << "\"";
+        if (r.pass)
+            o << "/>\n";
+        else
+            o << ">\n    <failure message=\"measured " << esc(r.measured_text) << ", expected " << esc(r.expected)
+              << "\"/>\n  </testcase>\n";
     }
     o << "</testsuite>\n";
     return o.str();

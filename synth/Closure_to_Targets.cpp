@@ -20,7 +20,10 @@ double arcPosition(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d&
         const Eigen::Vector2d d = w[i + 1] - w[i];
         const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
         const double dist = (p - (w[i] + t * d)).squaredNorm();
-        if (dist < best) { best = dist; at = arc + t * d.norm(); }
+        if (dist < best) {
+            best = dist;
+            at = arc + t * d.norm();
+        }
         arc += d.norm();
     }
     return at;
@@ -42,7 +45,8 @@ Eigen::Vector2d landmark(const biomech::TongueModel& model, const std::string& n
 void ClosureFitSettings::validate() const {
     if (muscles.empty()) throw std::invalid_argument("fit: no muscles to fit");
     if (!(lambda_min_m < lambda_max_m)) throw std::invalid_argument("fit: λ bounds must increase");
-    if (!(0 < contact_min_n && contact_min_n < contact_max_n)) throw std::invalid_argument("fit: 0 < contact min < max");
+    if (!(0 < contact_min_n && contact_min_n < contact_max_n))
+        throw std::invalid_argument("fit: 0 < contact min < max");
     if (!(occlusion_area_m2 > 0) || !(penalty_weight > 0) || max_evaluations < 1)
         throw std::invalid_argument("fit: occlusion area, penalty weight and evaluations must be positive");
     if (!(ramp_s > 0 && hold_s > ramp_s)) throw std::invalid_argument("fit: 0 < ramp < hold");
@@ -75,8 +79,8 @@ VelarClosure velarClosure(const biomech::TongueModel& model, const VocalTract& t
     return c;
 }
 
-ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueModel& model, const ClosureFitSettings& s,
-                      const std::function<void(int, double)>& progress) {
+ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueModel& model,
+                      const ClosureFitSettings& s, const std::function<void(int, double)>& progress) {
     s.validate();
     for (const auto& m : s.muscles)
         if (!model.muscle(m)) throw std::invalid_argument("fit: the tongue model has no muscle '" + m + "'");
@@ -97,9 +101,7 @@ ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueM
         biomech::TongueFrame f;
         try {
             f = biomech::heldPosture(sim, s.muscles, q, s.ramp_s, s.hold_s);
-        } catch (const SimulationError&) {
-            return 1e3;
-        }
+        } catch (const SimulationError&) { return 1e3; }
         const VelarClosure c = velarClosure(model, tract, f, s.occlusion_area_m2);
         double effort = 0;
         for (size_t m = 0; m < model.muscles.size(); ++m) effort += f.muscle_force_n[m] / model.muscles[m].max_force_n;

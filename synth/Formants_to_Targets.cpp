@@ -48,9 +48,7 @@ public:
         std::vector<biomech::TongueFrame> frames;
         try {
             frames = sim_.run(c, 0, s_.hold_s);  // every run starts from rest
-        } catch (const SimulationError&) {
-            return e;
-        }
+        } catch (const SimulationError&) { return e; }
         const auto& f = frames.back();
         const LipTube lips = s_.fit_lips ? lipsAt(p, lam.size()) : start_.lips;
         const acoustics::AreaFunction af = tract_.areaFunction(f.x, lips);
@@ -85,12 +83,14 @@ private:
 void VowelFitSettings::validate() const {
     if (muscles.empty()) throw std::invalid_argument("fit: no muscles to fit");
     if (!(lambda_min_m < lambda_max_m)) throw std::invalid_argument("fit: λ bounds must increase");
-    if (!(effort_weight >= 0) || max_evaluations < 1) throw std::invalid_argument("fit: effort weight ≥ 0, evaluations ≥ 1");
+    if (!(effort_weight >= 0) || max_evaluations < 1)
+        throw std::invalid_argument("fit: effort weight ≥ 0, evaluations ≥ 1");
     if (!(ramp_s > 0 && hold_s > ramp_s)) throw std::invalid_argument("fit: 0 < ramp < hold");
 }
 
-VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeTarget& start, const biomech::TongueModel& model,
-                  const VowelFitSettings& s, const std::function<void(int, double)>& progress) {
+VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeTarget& start,
+                  const biomech::TongueModel& model, const VowelFitSettings& s,
+                  const std::function<void(int, double)>& progress) {
     s.validate();
     for (double t : target_hz)
         if (!(t > 50 && t < 6000)) throw std::invalid_argument("fit: target formants must lie in 50–6000 Hz");
@@ -122,7 +122,10 @@ VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeT
     auto objective = [&](const std::vector<double>& q) {
         const Evaluation e = problem.evaluate(q);
         ++n;
-        if (e.cost < best.cost) { best = e; best_p = q; }
+        if (e.cost < best.cost) {
+            best = e;
+            best_p = q;
+        }
         if (progress) progress(n, best.cost);
         return e.cost;
     };

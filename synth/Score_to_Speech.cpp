@@ -34,7 +34,9 @@ acoustics::SourceControls sourceControls(const scores::Articulation& a) {
 Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targets, const biomech::TongueModel& model,
                      const SpeechSettings& settings, const std::function<void(const char*, double)>& progress) {
     settings.validate();
-    auto report = [&](const char* stage, double f) { if (progress) progress(stage, f); };
+    auto report = [&](const char* stage, double f) {
+        if (progress) progress(stage, f);
+    };
     Speech sp;
     auto clock = std::chrono::steady_clock::now();
     auto lap = [&clock]() {

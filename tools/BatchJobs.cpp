@@ -26,9 +26,13 @@ std::string jsonProblem(const std::string& what) {
 // One option value as command-line text; numbers keep their JSON spelling.
 std::string argumentText(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
-void addValues(const Json& v, const std::string& key, std::vector<std::string>& argv, const std::string& name, int line) {
+void addValues(const Json& v, const std::string& key, std::vector<std::string>& argv, const std::string& name,
+               int line) {
     const auto scalar = [](const Json& x) { return x.is_string() || x.is_number(); };
-    if (scalar(v)) { argv.push_back(argumentText(v)); return; }
+    if (scalar(v)) {
+        argv.push_back(argumentText(v));
+        return;
+    }
     if (v.is_array()) {
         for (const Json& x : v) {
             if (!scalar(x)) throw InputError(name, line, "\"" + key + "\": an array of strings or numbers expected");
@@ -44,11 +48,13 @@ BatchJob parseJob(const std::string& text, const std::string& name, int line, co
     try {
         j = Json::parse(text);
     } catch (const Json::parse_error& e) {
-        throw InputError(name, line, columnOf(text, e.byte), std::string("not valid JSON (") + jsonProblem(e.what()) + ")");
+        throw InputError(name, line, columnOf(text, e.byte),
+                         std::string("not valid JSON (") + jsonProblem(e.what()) + ")");
     } catch (const Json::exception& e) {  // a number beyond double ("1e999")
         throw InputError(name, line, std::string("not valid JSON (") + jsonProblem(e.what()) + ")");
     }
-    if (!j.is_object() || j.empty()) throw InputError(name, line, "a job is a JSON object {\"COMMAND\": ARGUMENTS, \"option\": value, …}");
+    if (!j.is_object() || j.empty())
+        throw InputError(name, line, "a job is a JSON object {\"COMMAND\": ARGUMENTS, \"option\": value, …}");
     BatchJob job;
     job.line = line;
     job.canonical = j.dump();
@@ -69,7 +75,8 @@ BatchJob parseJob(const std::string& text, const std::string& name, int line, co
             job.outputs.push_back(job.stdout_file);
             continue;
         }
-        if (key.empty() || key[0] == '-') throw InputError(name, line, "option keys are written without dashes: \"" + key + "\"");
+        if (key.empty() || key[0] == '-')
+            throw InputError(name, line, "option keys are written without dashes: \"" + key + "\"");
         const std::string flag = (key.size() == 1 ? "-" : "--") + key;
         if (it.value().is_boolean()) {
             if (it.value().get<bool>()) job.argv.push_back(flag);
@@ -83,7 +90,8 @@ BatchJob parseJob(const std::string& text, const std::string& name, int line, co
         }
     }
     if (command == "render" && !output_named) job.outputs.push_back("out.wav");  // render's default -o
-    if (const std::string problem = check(job.argv); !problem.empty()) throw InputError(name, line, command + ": " + problem);
+    if (const std::string problem = check(job.argv); !problem.empty())
+        throw InputError(name, line, command + ": " + problem);
     return job;
 }
 
@@ -117,7 +125,9 @@ std::vector<BatchJob> parseBatchJobs(const std::string& text, const std::string&
         jobs.push_back(parseJob(l, name, line, check));
         for (const std::string& out : jobs.back().outputs) {
             const auto [it, fresh] = writer.emplace(std::filesystem::path(out).lexically_normal().string(), line);
-            if (!fresh) throw InputError(name, line, "writes " + out + ", as the job of line " + std::to_string(it->second) + " does");
+            if (!fresh)
+                throw InputError(name, line,
+                                 "writes " + out + ", as the job of line " + std::to_string(it->second) + " does");
         }
     }
     if (jobs.empty()) throw InputError(name, 0, "no jobs");

@@ -35,7 +35,8 @@ bool slurp(const fs::path& p, std::string& out) {
 
 }  // namespace
 
-BatchState::BatchState(std::string folder, std::string job_dir) : folder_(std::move(folder)), job_dir_(std::move(job_dir)) {}
+BatchState::BatchState(std::string folder, std::string job_dir)
+    : folder_(std::move(folder)), job_dir_(std::move(job_dir)) {}
 
 std::string BatchState::markerPath(const BatchJob& job) const {
     return (fs::path(folder_) / (fnv1a64Hex(job.canonical) + ".done")).string();
@@ -52,7 +53,8 @@ bool BatchState::complete(const BatchJob& job) const {
         std::string bytes;
         if (!outputs[i].is_object() || outputs[i].value("file", "") != job.outputs[i]) return false;
         if (!slurp(fs::path(job_dir_) / job.outputs[i], bytes)) return false;
-        if (outputs[i].value("bytes", -1.0) != static_cast<double>(bytes.size()) || outputs[i].value("fnv1a64", "") != fnv1a64Hex(bytes))
+        if (outputs[i].value("bytes", -1.0) != static_cast<double>(bytes.size()) ||
+            outputs[i].value("fnv1a64", "") != fnv1a64Hex(bytes))
             return false;
     }
     return true;

@@ -33,8 +33,8 @@ struct MotionTracks {
     std::vector<LandmarkTrack> landmarks;
 };
 
-constexpr size_t kMinSamples = 5;             // a speed peak needs neighbours on both sides
-constexpr double kStepTolerance = 0.01;       // a step may differ from the median step by 1 %
+constexpr size_t kMinSamples = 5;        // a speed peak needs neighbours on both sides
+constexpr double kStepTolerance = 0.01;  // a step may differ from the median step by 1 %
 
 std::vector<LandmarkTrack> landmarkColumns(const CsvTable& t, std::vector<std::pair<int, int>>& columns) {
     std::vector<LandmarkTrack> tracks;
@@ -44,7 +44,8 @@ std::vector<LandmarkTrack> landmarkColumns(const CsvTable& t, std::vector<std::p
     for (size_t j = 1; j < t.columns.size(); ++j) {
         const std::string& c = t.columns[j];
         if (endsWith(c, "_y_mm") && t.column(c.substr(0, c.size() - 5) + "_x_mm") < 0)
-            throw InputError(t.file, t.header_line, "column " + c + " has no " + c.substr(0, c.size() - 5) + "_x_mm beside it");
+            throw InputError(t.file, t.header_line,
+                             "column " + c + " has no " + c.substr(0, c.size() - 5) + "_x_mm beside it");
         if (!endsWith(c, "_x_mm")) continue;
         const std::string name = c.substr(0, c.size() - 5);
         const int y = t.column(name + "_y_mm");
@@ -71,7 +72,9 @@ double uniformStep(const CsvTable& t) {
     for (size_t r = 0; r < steps.size(); ++r)
         if (std::abs(steps[r] - dt) > kStepTolerance * dt) {
             char msg[160];
-            std::snprintf(msg, sizeof msg, "not uniformly sampled: a step of %.6g s where the others are %.6g s (tolerance 1 %%)", steps[r], dt);
+            std::snprintf(msg, sizeof msg,
+                          "not uniformly sampled: a step of %.6g s where the others are %.6g s (tolerance 1 %%)",
+                          steps[r], dt);
             throw InputError(t.file, t.row_lines[r + 1], msg);
         }
     return dt;
@@ -79,13 +82,15 @@ double uniformStep(const CsvTable& t) {
 
 MotionTracks readMotion(const std::string& path) {
     const CsvTable t = readCsvTable(path);
-    if (t.columns.empty() || t.columns[0] != "time_s") throw InputError(path, t.header_line, "the first column must be time_s");
+    if (t.columns.empty() || t.columns[0] != "time_s")
+        throw InputError(path, t.header_line, "the first column must be time_s");
     std::vector<std::pair<int, int>> columns;
     MotionTracks m;
     m.landmarks = landmarkColumns(t, columns);
     if (t.rows.size() < kMinSamples)
-        throw InputError(path, t.rows.empty() ? t.header_line : t.row_lines.back(),
-                         "too few samples: " + std::to_string(t.rows.size()) + " (at least " + std::to_string(kMinSamples) + ")");
+        throw InputError(
+            path, t.rows.empty() ? t.header_line : t.row_lines.back(),
+            "too few samples: " + std::to_string(t.rows.size()) + " (at least " + std::to_string(kMinSamples) + ")");
     m.dt_s = uniformStep(t);
     m.t0_s = t.rows[0][0];
     for (size_t k = 0; k < m.landmarks.size(); ++k)
@@ -104,8 +109,10 @@ std::string csvField(const std::string& s) {
     return q + "\"";
 }
 
-std::string kinematicsCsv(const MotionTracks& m, const biomech::MovementSettings& settings, const scores::TextGridTier* tier) {
-    std::string out = "landmark,start_s,end_s,segment,amplitude_mm,duration_s,peak_speed_cm_s,peak_time_rel,speed_peaks,c_index\n";
+std::string kinematicsCsv(const MotionTracks& m, const biomech::MovementSettings& settings,
+                          const scores::TextGridTier* tier) {
+    std::string out =
+        "landmark,start_s,end_s,segment,amplitude_mm,duration_s,peak_speed_cm_s,peak_time_rel,speed_peaks,c_index\n";
     for (const LandmarkTrack& l : m.landmarks)
         for (const biomech::Movement& mv : biomech::findMovements(m.t0_s, m.dt_s, l.x_m, l.y_m, settings)) {
             char buf[256];
@@ -123,35 +130,52 @@ std::string kinematicsCsv(const MotionTracks& m, const biomech::MovementSettings
 Runner addAnalyzeCommand(CLI::App& app) {
     auto opt = std::make_shared<AnalyzeOptions>();
     CLI::App* sub = app.add_subcommand("analyze", "Kinematic measures of each movement of each landmark (EMA-style)");
-    sub->add_option("MOTION", opt->motion, "CSV: time_s,<NAME>_x_mm,<NAME>_y_mm,… uniformly sampled (glossa simulate/render --motion; other columns ignored)")->required();
-    CLI::Option* tg = sub->add_option("--textgrid", opt->textgrid, "Praat TextGrid: each movement gets the label of the interval holding its end");
-    sub->add_option("--tier", opt->tier, "the interval tier to label with (default: the first interval tier)")->needs(tg);
+    sub->add_option("MOTION", opt->motion,
+                    "CSV: time_s,<NAME>_x_mm,<NAME>_y_mm,… uniformly sampled (glossa simulate/render --motion; other "
+                    "columns ignored)")
+        ->required();
+    CLI::Option* tg = sub->add_option("--textgrid", opt->textgrid,
+                                      "Praat TextGrid: each movement gets the label of the interval holding its end");
+    sub->add_option("--tier", opt->tier, "the interval tier to label with (default: the first interval tier)")
+        ->needs(tg);
     sub->add_option("-o,--output", opt->output, "kinematics CSV (default: standard output)");
-    sub->add_option("--lowpass", opt->lowpass_hz, "zero-phase low-pass of the positions before differentiation, Hz (0 = off)")->capture_default_str()->check(CLI::NonNegativeNumber);
-    sub->add_option("--min-speed", opt->min_speed_cm_s, "movements with a lower peak speed are not reported, cm/s")->capture_default_str()->check(CLI::NonNegativeNumber);
-    sub->footer("KINEMATICS: landmark,start_s,end_s,segment,amplitude_mm,duration_s,peak_speed_cm_s,peak_time_rel,speed_peaks,c_index\n"
-                "Positions are low-passed by a 2nd-order Butterworth run forward and backward (zero phase); the tangential\n"
-                "speed comes from central differences. A speed minimum separates two movements when it is below 10 % of the\n"
-                "larger of their peaks; onset (start_s) and offset (end_s) are where the speed crosses 10 % of the\n"
-                "movement's peak, interpolated between samples (movements that abut end at the speed minimum). amplitude_mm: distance between the positions at onset and\n"
-                "offset; peak_time_rel = (peak time - onset) / duration; speed_peaks: peaks standing at least 10 % of the\n"
-                "movement's peak above the lower speeds around them (prominence); c_index = peak speed x duration / amplitude\n"
-                "(Munhall, Ostry & Parush 1985). Movements cut by the start or end of the file are not reported.");
+    sub->add_option("--lowpass", opt->lowpass_hz,
+                    "zero-phase low-pass of the positions before differentiation, Hz (0 = off)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--min-speed", opt->min_speed_cm_s, "movements with a lower peak speed are not reported, cm/s")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    sub->footer(
+        "KINEMATICS: "
+        "landmark,start_s,end_s,segment,amplitude_mm,duration_s,peak_speed_cm_s,peak_time_rel,speed_peaks,c_index\n"
+        "Positions are low-passed by a 2nd-order Butterworth run forward and backward (zero phase); the tangential\n"
+        "speed comes from central differences. A speed minimum separates two movements when it is below 10 % of the\n"
+        "larger of their peaks; onset (start_s) and offset (end_s) are where the speed crosses 10 % of the\n"
+        "movement's peak, interpolated between samples (movements that abut end at the speed minimum). amplitude_mm: "
+        "distance between the positions at onset and\n"
+        "offset; peak_time_rel = (peak time - onset) / duration; speed_peaks: peaks standing at least 10 % of the\n"
+        "movement's peak above the lower speeds around them (prominence); c_index = peak speed x duration / amplitude\n"
+        "(Munhall, Ostry & Parush 1985). Movements cut by the start or end of the file are not reported.");
     return [opt]() {
         const MotionTracks m = readMotion(opt->motion);
         if (opt->lowpass_hz > 0 && !(opt->lowpass_hz < 0.5 / m.dt_s)) {
             char msg[128];
-            std::snprintf(msg, sizeof msg, "--lowpass %g Hz must be below half the sample rate (%g Hz)", opt->lowpass_hz, 0.5 / m.dt_s);
+            std::snprintf(msg, sizeof msg, "--lowpass %g Hz must be below half the sample rate (%g Hz)",
+                          opt->lowpass_hz, 0.5 / m.dt_s);
             throw InputError(opt->motion, 0, msg);
         }
         std::unique_ptr<scores::TextGridTier> tier;
-        if (!opt->textgrid.empty()) tier = std::make_unique<scores::TextGridTier>(scores::readIntervalTier(opt->textgrid, opt->tier));
+        if (!opt->textgrid.empty())
+            tier = std::make_unique<scores::TextGridTier>(scores::readIntervalTier(opt->textgrid, opt->tier));
         biomech::MovementSettings settings;
         settings.lowpass_hz = opt->lowpass_hz;
         settings.min_peak_speed_m_s = opt->min_speed_cm_s * 1e-2;
         const std::string csv = kinematicsCsv(m, settings, tier.get());
-        if (opt->output.empty()) std::fwrite(csv.data(), 1, csv.size(), stdout);
-        else writeTextFileAtomically(opt->output, csv);
+        if (opt->output.empty())
+            std::fwrite(csv.data(), 1, csv.size(), stdout);
+        else
+            writeTextFileAtomically(opt->output, csv);
         return static_cast<int>(kOk);
     };
 }

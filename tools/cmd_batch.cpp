@@ -44,9 +44,7 @@ std::string checkArguments(const std::vector<std::string>& argv) {
     std::vector<std::string> reversed(argv.rbegin(), argv.rend());  // CLI11 takes them last first
     try {
         app.parse(reversed);
-    } catch (const CLI::CallForHelp&) {
-        return "--help is not a job";
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::CallForHelp&) { return "--help is not a job"; } catch (const CLI::ParseError& e) {
         return e.what();
     }
     return "";
@@ -56,7 +54,8 @@ std::string checkArguments(const std::vector<std::string>& argv) {
 std::pair<int, int> parseShard(const std::string& s) {
     int i = 0, n = 0;
     char slash = 0, extra = 0;
-    if (std::sscanf(s.c_str(), "%d%c%d%c", &i, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || i < 1 || i > n) return {0, 0};
+    if (std::sscanf(s.c_str(), "%d%c%d%c", &i, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || i < 1 || i > n)
+        return {0, 0};
     return {i, n};
 }
 
@@ -102,8 +101,8 @@ Running start(const BatchJob& job, size_t index, const std::string& self, const 
     const std::string where = dir.string();
     const pid_t batch_pid = ::getpid();
     r.pid = ::fork();
-    if (r.pid == 0) {  // the child: only async-signal-safe calls until exec
-        ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch takes its jobs with it
+    if (r.pid == 0) {                                // the child: only async-signal-safe calls until exec
+        ::prctl(PR_SET_PDEATHSIG, SIGTERM);          // a killed batch takes its jobs with it
         if (::getppid() != batch_pid) ::_exit(125);  // … even when it died before the line above
         const int null_fd = ::open("/dev/null", O_WRONLY);
         if (::chdir(where.c_str()) != 0) ::_exit(126);
@@ -136,8 +135,11 @@ std::string lastMessage(int fd) {
 class Batch {
 public:
     Batch(std::vector<BatchJob> jobs, const BatchOptions& opt, fs::path dir)
-        : jobs_(std::move(jobs)), opt_(opt), dir_(std::move(dir)),
-          state_(fs::absolute(opt.jobs_file).string() + ".done", dir_.string()), tty_(::isatty(2) != 0) {}
+        : jobs_(std::move(jobs)),
+          opt_(opt),
+          dir_(std::move(dir)),
+          state_(fs::absolute(opt.jobs_file).string() + ".done", dir_.string()),
+          tty_(::isatty(2) != 0) {}
 
     int run(const std::vector<size_t>& mine);
 
@@ -184,16 +186,15 @@ void Batch::finish(Running& r, int status) {
             if (r.stdout_file) r.stdout_file->commit();
             state_.markComplete(job);  // after every output is in place
         }
-    } catch (const std::exception& e) {
-        problem = e.what();
-    }
+    } catch (const std::exception& e) { problem = e.what(); }
     if (rc == 0 && problem.empty()) {
         ++ok_;
         report(job, "ok", seconds);
         return;
     }
     failed_lines_.push_back(job.line);
-    report(job, "FAILED", std::string(seconds) + ": exit " + std::to_string(rc) + ": " + (problem.empty() ? message : problem));
+    report(job, "FAILED",
+           std::string(seconds) + ": exit " + std::to_string(rc) + ": " + (problem.empty() ? message : problem));
 }
 
 int Batch::run(const std::vector<size_t>& mine) {
@@ -227,7 +228,8 @@ int Batch::run(const std::vector<size_t>& mine) {
     std::string lines;
     for (int l : failed_lines_) lines += (lines.empty() ? " (line " : ", ") + std::to_string(l);
     if (!lines.empty()) lines += ")";
-    std::printf("batch: %zu jobs: %zu ok, %zu skipped, %zu failed%s\n", total_, ok_, skipped_, failed_lines_.size(), lines.c_str());
+    std::printf("batch: %zu jobs: %zu ok, %zu skipped, %zu failed%s\n", total_, ok_, skipped_, failed_lines_.size(),
+                lines.c_str());
     return failed_lines_.empty() ? kOk : kCheckFailed;
 }
 
@@ -235,17 +237,27 @@ int Batch::run(const std::vector<size_t>& mine) {
 
 Runner addBatchCommand(CLI::App& app) {
     auto opt = std::make_shared<BatchOptions>();
-    CLI::App* sub = app.add_subcommand("batch", "Run many glossa jobs from a JSON-lines file, in parallel, resumable, sharded");
-    sub->add_option("JOBS", opt->jobs_file, "one JSON object per line: {\"render\": \"kak.score\", \"rate\": 2, \"o\": \"out/kak2.wav\"}")->required();
+    CLI::App* sub =
+        app.add_subcommand("batch", "Run many glossa jobs from a JSON-lines file, in parallel, resumable, sharded");
+    sub->add_option("JOBS", opt->jobs_file,
+                    "one JSON object per line: {\"render\": \"kak.score\", \"rate\": 2, \"o\": \"out/kak2.wav\"}")
+        ->required();
     sub->add_option("-j,--jobs", opt->jobs, "jobs run at once")->capture_default_str()->check(CLI::Range(1, 1024));
-    sub->add_option("--shard", opt->shard, "run only shard I of N: the jobs k (0-based) with k mod N = I - 1")->capture_default_str()
-        ->check(CLI::Validator([](std::string& s) { return parseShard(s).first ? std::string() : "expected I/N with 1 <= I <= N"; }, "I/N"));
+    sub->add_option("--shard", opt->shard, "run only shard I of N: the jobs k (0-based) with k mod N = I - 1")
+        ->capture_default_str()
+        ->check(CLI::Validator(
+            [](std::string& s) { return parseShard(s).first ? std::string() : "expected I/N with 1 <= I <= N"; },
+            "I/N"));
     sub->add_flag("--resume", opt->resume, "skip the jobs whose outputs are complete (marked in JOBS.done/)");
-    sub->footer("The first key names the command and holds its arguments; other keys are options (\"o\" = -o, \"rate\" = --rate,\n"
-                "true = a flag, an array = several values; \"stdout\": FILE keeps the command's standard output). Each job runs\n"
-                "in the job file's folder. One status line per job, then a summary. Exit 0 when every job succeeded, 1 when some\n"
-                "failed, 2 on a bad job file (JOBS:LINE: problem; nothing is run). Outputs are byte-identical whatever --jobs\n"
-                "or --shard.");
+    sub->footer(
+        "The first key names the command and holds its arguments; other keys are options (\"o\" = -o, \"rate\" = "
+        "--rate,\n"
+        "true = a flag, an array = several values; \"stdout\": FILE keeps the command's standard output). Each job "
+        "runs\n"
+        "in the job file's folder. One status line per job, then a summary. Exit 0 when every job succeeded, 1 when "
+        "some\n"
+        "failed, 2 on a bad job file (JOBS:LINE: problem; nothing is run). Outputs are byte-identical whatever --jobs\n"
+        "or --shard.");
     return [opt]() {
         const auto [shard, shards] = parseShard(opt->shard);
         std::vector<BatchJob> jobs = parseBatchJobs(readTextFile(opt->jobs_file), opt->jobs_file, checkArguments);

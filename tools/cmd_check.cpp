@@ -1,16 +1,16 @@
 // glossa check SUITE.toml [--junit OUT.xml]
 // Acoustic regression tests: renders each case of the suite and checks its expectations.
 // Exit 0 when all pass, 1 otherwise, 2 on a bad suite (FILE:LINE: problem).
+#include <unistd.h>
 #include <cstdio>
 #include <memory>
-#include <unistd.h>
 
 #include "Commands.h"
-#include "glossa/DurationLimit.h"
 #include "glossa/AtomicFile.h"
-#include "glossa/scores/Score.h"
+#include "glossa/DurationLimit.h"
 #include "glossa/biomech/TongueModel.h"
 #include "glossa/scores/PhonemeTargets.h"
+#include "glossa/scores/Score.h"
 #include "glossa/synth/CheckSuite.h"
 
 namespace glossa::tools {
@@ -26,14 +26,19 @@ struct CheckOptions {
 
 Runner addCheckCommand(CLI::App& app) {
     auto opt = std::make_shared<CheckOptions>();
-    CLI::App* sub = app.add_subcommand("check", "Acoustic regression tests: render the cases of a suite and check their expectations");
-    sub->add_option("SUITE", opt->suite, "TOML suite: [[case]] name, score, rate; [[case.expect]] segment, F1_hz..F4_hz = [lo, hi], source, closure")->required();
+    CLI::App* sub = app.add_subcommand(
+        "check", "Acoustic regression tests: render the cases of a suite and check their expectations");
+    sub->add_option(
+           "SUITE", opt->suite,
+           "TOML suite: [[case]] name, score, rate; [[case.expect]] segment, F1_hz..F4_hz = [lo, hi], source, closure")
+        ->required();
     sub->add_option("--junit", opt->junit, "also write the results as JUnit XML");
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
     sub->add_option("--targets", opt->targets, "phoneme target table (TOML)")->capture_default_str();
-    sub->footer("One line per expectation: PASS|FAIL case: what = measured, expected range; then 'N passed, N failed'.\n"
-                "Formants are medians over the segment's middle half: source \"audio\" = glossa's Praat-compatible tracker\n"
-                "(ceiling 5000 Hz) on the rendered sound, \"area\" = exact formants of the area functions.");
+    sub->footer(
+        "One line per expectation: PASS|FAIL case: what = measured, expected range; then 'N passed, N failed'.\n"
+        "Formants are medians over the segment's middle half: source \"audio\" = glossa's Praat-compatible tracker\n"
+        "(ceiling 5000 Hz) on the rendered sound, \"area\" = exact formants of the area functions.");
     return [opt]() {
         // 1. The suite and every score it names are read first: a bad one writes nothing.
         const synth::CheckSuite suite = synth::readCheckSuite(opt->suite);
@@ -44,7 +49,8 @@ Runner addCheckCommand(CLI::App& app) {
             scores_of_cases.push_back(scores::readScore(c.score));
             scores::requireTargets(scores_of_cases.back(), targets);
             const scores::Score& sc = scores_of_cases.back();
-            requireDuration(sc.file, sc.segments.back().line, sc.duration_s() / c.rate, kDefaultMaxDuration_s, "the score, after the rate,");
+            requireDuration(sc.file, sc.segments.back().line, sc.duration_s() / c.rate, kDefaultMaxDuration_s,
+                            "the score, after the rate,");
         }
         // 2. Each case rendered and measured.
         std::vector<synth::CheckResult> all;
@@ -53,8 +59,8 @@ Runner addCheckCommand(CLI::App& app) {
             const auto& c = suite.cases[i];
             if (::isatty(2)) std::fprintf(stderr, "check: rendering '%s'…\r", c.name.c_str());
             for (const auto& r : synth::runCheckCase(c, scores_of_cases[i], targets, model)) {
-                std::printf("%s %s: %s = %s, expected %s\n", r.pass ? "PASS" : "FAIL", r.case_name.c_str(), r.what.c_str(),
-                            r.measured_text.c_str(), r.expected.c_str());
+                std::printf("%s %s: %s = %s, expected %s\n", r.pass ? "PASS" : "FAIL", r.case_name.c_str(),
+                            r.what.c_str(), r.measured_text.c_str(), r.expected.c_str());
                 (r.pass ? passed : failed)++;
                 all.push_back(r);
             }

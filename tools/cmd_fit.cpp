@@ -3,11 +3,11 @@
 // glossa fit k --closure [--start PHONEME] [--muscles LIST] [--max-evaluations N] [-o …] [--report …]
 // A vowel's λ targets and lip tube from formant targets with minimal effort (Formants_to_Targets);
 // a velar stop's λ targets: the least effort that closes the tract at the velum (Closure_to_Targets).
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
 #include "Commands.h"
 #include "glossa/AtomicFile.h"
@@ -48,7 +48,8 @@ std::string closureEntry(const std::string& stop, const synth::ClosureFit& r, co
     o << "[phoneme." << stop << "]\n";
     std::snprintf(buf, sizeof buf, " → velar occlusion at (%.1f, %.1f) mm, contact %.2f N, effort %.3f\"\n",
                   r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3, r.closure.contact_force_n, r.effort);
-    o << "source = \"" << command << buf << lambdaTable(r.target) << "\nstop = true\nglottis = \"" << (start.glottis == scores::Glottis::voiced ? "voiced" : "voiceless") << "\"\n";
+    o << "source = \"" << command << buf << lambdaTable(r.target) << "\nstop = true\nglottis = \""
+      << (start.glottis == scores::Glottis::voiced ? "voiced" : "voiceless") << "\"\n";
     std::snprintf(buf, sizeof buf, "aspiration_ms = %.0f\n", start.aspiration_s * 1e3);
     o << buf;
     return o.str();
@@ -58,14 +59,16 @@ std::string closureReportCsv(const synth::ClosureFit& r, const biomech::TongueMo
     std::ostringstream o;
     char buf[512];
     o << "quantity,value\n";
-    std::snprintf(buf, sizeof buf, "occluded,%d\nvelar_area_cm2,%.5f\nother_occlusions,%.0f\ncontact_force_n,%.3f\n"
+    std::snprintf(buf, sizeof buf,
+                  "occluded,%d\nvelar_area_cm2,%.5f\nother_occlusions,%.0f\ncontact_force_n,%.3f\n"
                   "place_x_mm,%.2f\nplace_y_mm,%.2f\neffort,%.4f\nviolation,%.6f\ncost,%.6f\nevaluations,%d\n",
-                  r.closure.occluded ? 1 : 0, r.closure.velar_area_m2 * 1e4, r.closure.other_occlusions, r.closure.contact_force_n,
-                  r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3, r.effort, r.violation, r.cost, r.evaluations);
+                  r.closure.occluded ? 1 : 0, r.closure.velar_area_m2 * 1e4, r.closure.other_occlusions,
+                  r.closure.contact_force_n, r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3, r.effort,
+                  r.violation, r.cost, r.evaluations);
     o << buf;
     for (size_t m = 0; m < model.muscles.size() && m < r.muscle_force_n.size(); ++m) {
-        std::snprintf(buf, sizeof buf, "%s_force_n,%.3f\n%s_max_force_n,%.1f\n", model.muscles[m].name.c_str(), r.muscle_force_n[m],
-                      model.muscles[m].name.c_str(), model.muscles[m].max_force_n);
+        std::snprintf(buf, sizeof buf, "%s_force_n,%.3f\n%s_max_force_n,%.1f\n", model.muscles[m].name.c_str(),
+                      r.muscle_force_n[m], model.muscles[m].name.c_str(), model.muscles[m].max_force_n);
         o << buf;
     }
     return o.str();
@@ -76,11 +79,13 @@ std::string tomlEntry(const std::string& vowel, const synth::VowelFit& r, const 
     char buf[160];
     o << "[phoneme." << (vowel == "@" ? "\"@\"" : vowel) << "]\n";
     std::snprintf(buf, sizeof buf, " → %.0f/%.0f/%.0f Hz, effort %.3f\"\n",
-                  r.formants.size() > 0 ? r.formants[0].frequency_hz : NAN, r.formants.size() > 1 ? r.formants[1].frequency_hz : NAN,
+                  r.formants.size() > 0 ? r.formants[0].frequency_hz : NAN,
+                  r.formants.size() > 1 ? r.formants[1].frequency_hz : NAN,
                   r.formants.size() > 2 ? r.formants[2].frequency_hz : NAN, r.effort);
     o << "source = \"" << command << buf << lambdaTable(r.target);
-    std::snprintf(buf, sizeof buf, "\nlip_height_mm = %.1f\nlip_width_mm = %.1f\nlip_length_mm = %.1f\n", r.target.lips.opening_height_m * 1e3,
-                  r.target.lips.opening_width_m * 1e3, r.target.lips.length_m * 1e3);
+    std::snprintf(buf, sizeof buf, "\nlip_height_mm = %.1f\nlip_width_mm = %.1f\nlip_length_mm = %.1f\n",
+                  r.target.lips.opening_height_m * 1e3, r.target.lips.opening_width_m * 1e3,
+                  r.target.lips.length_m * 1e3);
     o << buf;
     return o.str();
 }
@@ -94,11 +99,12 @@ std::string reportCsv(const std::array<double, 3>& t, const synth::VowelFit& r) 
                       r.formants.size() > static_cast<size_t>(i) ? r.formants[i].frequency_hz : NAN);
         o << buf;
     }
-    std::snprintf(buf, sizeof buf, "formant_error,%.6f\neffort,%.4f\ncost,%.6f\nevaluations,%d\n", r.formant_error, r.effort, r.cost,
-                  r.evaluations);
+    std::snprintf(buf, sizeof buf, "formant_error,%.6f\neffort,%.4f\ncost,%.6f\nevaluations,%d\n", r.formant_error,
+                  r.effort, r.cost, r.evaluations);
     o << buf;
     for (size_t k = 0; k < r.contour_m.size(); ++k) {
-        std::snprintf(buf, sizeof buf, "contour_%zu_x_mm,%.3f\ncontour_%zu_y_mm,%.3f\n", k, r.contour_m[k][0] * 1e3, k, r.contour_m[k][1] * 1e3);
+        std::snprintf(buf, sizeof buf, "contour_%zu_x_mm,%.3f\ncontour_%zu_y_mm,%.3f\n", k, r.contour_m[k][0] * 1e3, k,
+                      r.contour_m[k][1] * 1e3);
         o << buf;
     }
     return o.str();
@@ -108,14 +114,17 @@ std::vector<std::string> muscleList(const std::string& list, const biomech::Tong
     std::vector<std::string> out;
     std::stringstream ss(list);
     for (std::string m; std::getline(ss, m, ',');)
-        if (!model.muscle(m)) throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
-        else out.push_back(m);
+        if (!model.muscle(m))
+            throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
+        else
+            out.push_back(m);
     return out;
 }
 
 int runClosureFit(const FitOptions& opt) {
     const std::string stop = scores::canonicalPhoneme(opt.vowel);
-    if (stop != "k" && stop != "g") throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + opt.vowel + "'");
+    if (stop != "k" && stop != "g")
+        throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + opt.vowel + "'");
     const scores::TargetTable table = scores::readTargetTable(opt.targets);
     const std::string from = opt.start.empty() ? stop : scores::canonicalPhoneme(opt.start);
     if (!table.phonemes.count(from)) throw InputError(opt.targets, 0, "no entry '" + from + "' to start from");
@@ -131,16 +140,21 @@ int runClosureFit(const FitOptions& opt) {
     std::string command = "glossa fit " + stop + " --closure";
     if (!opt.start.empty()) command += " --start " + opt.start;
     if (!opt.muscles.empty()) command += " --muscles " + opt.muscles;
-    if (s.max_evaluations != synth::ClosureFitSettings{}.max_evaluations) command += " --max-evaluations " + std::to_string(s.max_evaluations);
+    if (s.max_evaluations != synth::ClosureFitSettings{}.max_evaluations)
+        command += " --max-evaluations " + std::to_string(s.max_evaluations);
     const scores::PhonemeTarget& start = table.at(from);
     const std::string entry = closureEntry(stop, r, command, start.stop ? start : table.at("k"));
     if (!opt.report.empty()) writeTextFileAtomically(opt.report, closureReportCsv(r, model));
-    if (opt.output.empty()) std::fwrite(entry.data(), 1, entry.size(), stdout);
-    else writeTextFileAtomically(opt.output, entry);
-    std::fprintf(stderr, "fit: %s at (%.1f, %.1f) mm, velar area %.4f cm2, contact %.2f N, effort %.3f, %d simulations\n",
+    if (opt.output.empty())
+        std::fwrite(entry.data(), 1, entry.size(), stdout);
+    else
+        writeTextFileAtomically(opt.output, entry);
+    std::fprintf(stderr,
+                 "fit: %s at (%.1f, %.1f) mm, velar area %.4f cm2, contact %.2f N, effort %.3f, %d simulations\n",
                  r.closure.occluded ? "occluded" : "NOT occluded", r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3,
                  r.closure.velar_area_m2 * 1e4, r.closure.contact_force_n, r.effort, r.evaluations);
-    const bool closed = r.closure.occluded && r.closure.contact_force_n >= s.contact_min_n && r.closure.contact_force_n <= s.contact_max_n;
+    const bool closed = r.closure.occluded && r.closure.contact_force_n >= s.contact_min_n &&
+                        r.closure.contact_force_n <= s.contact_max_n;
     return closed ? static_cast<int>(kOk) : static_cast<int>(kSimulationFailed);
 }
 
@@ -148,28 +162,39 @@ int runClosureFit(const FitOptions& opt) {
 
 Runner addFitCommand(CLI::App& app) {
     auto opt = std::make_shared<FitOptions>();
-    CLI::App* sub = app.add_subcommand("fit", "Find a vowel's λ targets and lips from formant targets with minimal effort (Perrier & Ma 2008)");
+    CLI::App* sub = app.add_subcommand(
+        "fit", "Find a vowel's λ targets and lips from formant targets with minimal effort (Perrier & Ma 2008)");
     sub->add_option("VOWEL", opt->vowel, "the vowel (X-SAMPA or IPA), or with --closure the stop (k, g)")->required();
     sub->add_option("--F1", opt->f1, "target F1, Hz (vowels: required)")->check(CLI::Range(100.0, 1500.0));
     sub->add_option("--F2", opt->f2, "target F2, Hz (vowels: required)")->check(CLI::Range(400.0, 3500.0));
     sub->add_option("--F3", opt->f3, "target F3, Hz (vowels: required)")->check(CLI::Range(1200.0, 4500.0));
-    sub->add_flag("--closure", opt->closure, "fit a velar stop: the least effort that occludes the tract at the velum with "
+    sub->add_flag("--closure", opt->closure,
+                  "fit a velar stop: the least effort that occludes the tract at the velum with "
                   "0.5–5 N of contact (default muscles GGP,GGM,GGA,STY,HG,MH,IL,SL,VERT; λ within −100…0 mm)");
-    sub->add_option("--start", opt->start, "start from this phoneme's entry in the target table (default: the vowel's own)");
-    sub->add_option("--muscles", opt->muscles, "muscles to fit, comma-separated (default GGP,GGM,GGA,STY,HG,IL,SL,VERT)");
-    sub->add_option("--effort", opt->effort, "weight w of the effort term")->capture_default_str()->check(CLI::Range(0.0, 10.0));
-    sub->add_option("--max-evaluations", opt->max_evaluations, "tongue simulations at most")->capture_default_str()->check(CLI::Range(1, 5000));
+    sub->add_option("--start", opt->start,
+                    "start from this phoneme's entry in the target table (default: the vowel's own)");
+    sub->add_option("--muscles", opt->muscles,
+                    "muscles to fit, comma-separated (default GGP,GGM,GGA,STY,HG,IL,SL,VERT)");
+    sub->add_option("--effort", opt->effort, "weight w of the effort term")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 10.0));
+    sub->add_option("--max-evaluations", opt->max_evaluations, "tongue simulations at most")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 5000));
     sub->add_flag("--no-lips", opt->no_lips, "keep the start's lip tube");
     sub->add_option("-o,--output", opt->output, "write the fitted [phoneme.V] entry (TOML; default: standard output)");
-    sub->add_option("--report", opt->report, "fit report CSV: targets, achieved formants, effort, evaluations, tongue contour");
+    sub->add_option("--report", opt->report,
+                    "fit report CSV: targets, achieved formants, effort, evaluations, tongue contour");
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
     sub->add_option("--targets", opt->targets, "phoneme target table with the start (TOML)")->capture_default_str();
     sub->footer("Cost = Σ ln²(F_i/T_i) + w·Σ F_m/F_max,m over F1–F3 of the posture held 0.35 s after a 0.1 s ramp.");
     return [opt]() {
         if (opt->closure) return runClosureFit(*opt);
-        if (opt->f1 == 0 || opt->f2 == 0 || opt->f3 == 0) throw InputError("--F1", 0, "a vowel fit needs --F1, --F2 and --F3");
+        if (opt->f1 == 0 || opt->f2 == 0 || opt->f3 == 0)
+            throw InputError("--F1", 0, "a vowel fit needs --F1, --F2 and --F3");
         const std::string vowel = scores::canonicalPhoneme(opt->vowel);
-        if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g") throw InputError("VOWEL", 0, "'" + opt->vowel + "' is not a vowel");
+        if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g")
+            throw InputError("VOWEL", 0, "'" + opt->vowel + "' is not a vowel");
         const scores::TargetTable table = scores::readTargetTable(opt->targets);
         const std::string from = opt->start.empty() ? vowel : scores::canonicalPhoneme(opt->start);
         if (!table.phonemes.count(from)) throw InputError(opt->targets, 0, "no entry '" + from + "' to start from");
@@ -179,8 +204,10 @@ Runner addFitCommand(CLI::App& app) {
             s.muscles.clear();
             std::stringstream ss(opt->muscles);
             for (std::string m; std::getline(ss, m, ',');)
-                if (!model.muscle(m)) throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
-                else s.muscles.push_back(m);
+                if (!model.muscle(m))
+                    throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
+                else
+                    s.muscles.push_back(m);
         }
         s.effort_weight = opt->effort;
         s.max_evaluations = opt->max_evaluations;
@@ -194,18 +221,23 @@ Runner addFitCommand(CLI::App& app) {
         if (r.formants.size() < 3) throw SimulationError("fit: no candidate gave an open vowel tract");
         // The whole command, so that the table's `source` reproduces the fit.
         char cmd[200];
-        std::snprintf(cmd, sizeof cmd, "glossa fit %s --F1 %.0f --F2 %.0f --F3 %.0f --effort %g", vowel.c_str(), t[0], t[1], t[2], s.effort_weight);
+        std::snprintf(cmd, sizeof cmd, "glossa fit %s --F1 %.0f --F2 %.0f --F3 %.0f --effort %g", vowel.c_str(), t[0],
+                      t[1], t[2], s.effort_weight);
         std::string command = cmd;
         if (!opt->start.empty()) command += " --start " + opt->start;
         if (!opt->muscles.empty()) command += " --muscles " + opt->muscles;
-        if (s.max_evaluations != synth::VowelFitSettings{}.max_evaluations) command += " --max-evaluations " + std::to_string(s.max_evaluations);
+        if (s.max_evaluations != synth::VowelFitSettings{}.max_evaluations)
+            command += " --max-evaluations " + std::to_string(s.max_evaluations);
         if (opt->no_lips) command += " --no-lips";
         const std::string entry = tomlEntry(vowel, r, command);
         if (!opt->report.empty()) writeTextFileAtomically(opt->report, reportCsv(t, r));
-        if (opt->output.empty()) std::fwrite(entry.data(), 1, entry.size(), stdout);
-        else writeTextFileAtomically(opt->output, entry);
-        std::fprintf(stderr, "fit: %.0f/%.0f/%.0f Hz for %.0f/%.0f/%.0f, effort %.3f, %d simulations\n", r.formants[0].frequency_hz,
-                     r.formants[1].frequency_hz, r.formants[2].frequency_hz, t[0], t[1], t[2], r.effort, r.evaluations);
+        if (opt->output.empty())
+            std::fwrite(entry.data(), 1, entry.size(), stdout);
+        else
+            writeTextFileAtomically(opt->output, entry);
+        std::fprintf(stderr, "fit: %.0f/%.0f/%.0f Hz for %.0f/%.0f/%.0f, effort %.3f, %d simulations\n",
+                     r.formants[0].frequency_hz, r.formants[1].frequency_hz, r.formants[2].frequency_hz, t[0], t[1],
+                     t[2], r.effort, r.evaluations);
         return static_cast<int>(kOk);
     };
 }

@@ -7,7 +7,6 @@
 #include <memory>
 
 #include "Commands.h"
-#include "glossa/biomech/TongueFrames_csv.h"
 #include "Progress.h"
 #include "glossa/AtomicFile.h"
 #include "glossa/DurationLimit.h"
@@ -15,6 +14,7 @@
 #include "glossa/acoustics/AreaFunction_io.h"
 #include "glossa/acoustics/FormantTrack_io.h"
 #include "glossa/acoustics/Waveform_io.h"
+#include "glossa/biomech/TongueFrames_csv.h"
 #include "glossa/scores/Score.h"
 #include "glossa/synth/Score_to_Speech.h"
 
@@ -66,32 +66,49 @@ acoustics::FormantTrack formantTrack(const synth::Speech& sp, const synth::Speec
 Runner addRenderCommand(CLI::App& app) {
     auto opt = std::make_shared<RenderOptions>();
     CLI::App* sub = app.add_subcommand("render", "Render a phoneme score to speech through the biomechanical tongue");
-    sub->add_option("SCORE", opt->score, "score: lines 'START_S END_S PHONEME', 'f0 TIME_S HZ', '#' comments; or a Praat TextGrid")->required();
+    sub->add_option("SCORE", opt->score,
+                    "score: lines 'START_S END_S PHONEME', 'f0 TIME_S HZ', '#' comments; or a Praat TextGrid")
+        ->required();
     sub->add_option("-o,--output", opt->wav, "WAV file")->capture_default_str();
-    sub->add_option("--formants", opt->formants, "per-frame exact formants of the area function (CSV, the columns of 'glossa formants')");
-    sub->add_option("--areas", opt->areas, "the area-function sequence (time_s,length_cm,area_cm2; 'glossa tube' reads it)");
+    sub->add_option("--formants", opt->formants,
+                    "per-frame exact formants of the area function (CSV, the columns of 'glossa formants')");
+    sub->add_option("--areas", opt->areas,
+                    "the area-function sequence (time_s,length_cm,area_cm2; 'glossa tube' reads it)");
     sub->add_option("--motion", opt->motion, "tongue landmarks (the MOTION file of 'glossa simulate')");
     sub->add_option("--contours", opt->contours, "tongue surface contours (time_s,point,x_mm,y_mm)");
-    sub->add_option("--forces", opt->forces, "per frame each muscle's summed fibre force and the total contact force "
+    sub->add_option("--forces", opt->forces,
+                    "per frame each muscle's summed fibre force and the total contact force "
                     "(time_s,<MUSCLE>_n,…,contact_n; N)");
     sub->add_option("--textgrid", opt->textgrid, "the segments as rendered (after --rate), a Praat TextGrid");
-    sub->add_option("--rate", opt->rate, "speaking rate: R times faster (timing only; targets unchanged)")->capture_default_str()->check(CLI::Range(0.1, 10.0));
-    sub->add_option("--fs", opt->fs_hz, "output sample rate, Hz")->capture_default_str()->check(CLI::Range(8000.0, 192000.0));
-    sub->add_option("--frame", opt->frame_s, "tongue and area-function frame period, s")->capture_default_str()->check(CLI::Range(0.001, 0.02));
+    sub->add_option("--rate", opt->rate, "speaking rate: R times faster (timing only; targets unchanged)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.1, 10.0));
+    sub->add_option("--fs", opt->fs_hz, "output sample rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::Range(8000.0, 192000.0));
+    sub->add_option("--frame", opt->frame_s, "tongue and area-function frame period, s")
+        ->capture_default_str()
+        ->check(CLI::Range(0.001, 0.02));
     sub->add_option("--seed", opt->seed, "noise seed (renders are bit-identical for a seed)")->capture_default_str();
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
     sub->add_option("--targets", opt->targets, "phoneme target table (TOML)")->capture_default_str();
-    sub->add_option("--full-scale-pa", opt->full_scale_pa, "calibrated WAV: this pressure (Pa at 1 m) is full scale (default: peak −1 dBFS)");
+    sub->add_option("--full-scale-pa", opt->full_scale_pa,
+                    "calibrated WAV: this pressure (Pa at 1 m) is full scale (default: peak −1 dBFS)");
     sub->add_flag("--float", opt->float_wav, "32-bit float WAV");
     sub->add_flag("--no-noise", opt->no_noise, "no frication, bursts or aspiration");
-    sub->add_option("--max-duration", opt->max_duration_s, "longest rendered duration (after --rate) accepted, s; longer scores are refused before any work")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+    sub->add_option("--max-duration", opt->max_duration_s,
+                    "longest rendered duration (after --rate) accepted, s; longer scores are refused before any work")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     sub->add_option("--progress", opt->progress_s, "seconds between progress lines when stderr is not a terminal")
-        ->capture_default_str()->check(CLI::PositiveNumber);
-    sub->add_flag("--stats", opt->stats, "print compute times per stage, the tongue solver's counts and each muscle's peak "
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    sub->add_flag("--stats", opt->stats,
+                  "print compute times per stage, the tongue solver's counts and each muscle's peak "
                   "force against its maximum on stderr");
-    sub->footer("Times in every output count from the score's first boundary. Exit 2 on a bad score (FILE:LINE: problem),\n"
-                "3 if the simulation fails (time and place named); nothing is written then.");
+    sub->footer(
+        "Times in every output count from the score's first boundary. Exit 2 on a bad score (FILE:LINE: problem),\n"
+        "3 if the simulation fails (time and place named); nothing is written then.");
     return [opt]() {
         // 1. Inputs: score, targets, model (any problem is a FILE:LINE error, exit 2).
         const scores::Score score = scores::readScore(opt->score);
@@ -106,32 +123,42 @@ Runner addRenderCommand(CLI::App& app) {
         s.simulation.frame_s = opt->frame_s;
         s.render.sample_rate_hz = opt->fs_hz;
         s.render.noise.seed = opt->seed;
-        if (opt->no_noise) { s.render.noise.frication = s.render.noise.bursts = false; s.render.voice.aspiration_flow_m3_s = 0; }
+        if (opt->no_noise) {
+            s.render.noise.frication = s.render.noise.bursts = false;
+            s.render.voice.aspiration_flow_m3_s = 0;
+        }
         s.formants = !opt->formants.empty();
         // 3. Run, with progress on stderr.
         const synth::Speech sp = [&] {
             Progress progress("render", opt->progress_s);
-            return synth::scoreToSpeech(score, targets, model, s, [&](const char* stage, double f) { progress.update(stage, f); });
+            return synth::scoreToSpeech(score, targets, model, s,
+                                        [&](const char* stage, double f) { progress.update(stage, f); });
         }();
         if (opt->stats) {
             const auto& st = sp.tongue_stats;
-            std::fprintf(stderr, "render: %.3f s of audio; compute tongue %.3f s (%d steps, %d rejected, %d Newton iterations, "
-                         "%d factorisations), areas %.3f s, sound %.3f s, formants %.3f s\n", sp.sound.duration_s(), sp.tongue_s,
-                         st.steps, st.rejected, st.newton_iterations, st.factorizations, sp.areas_s, sp.sound_s, sp.formants_s);
+            std::fprintf(stderr,
+                         "render: %.3f s of audio; compute tongue %.3f s (%d steps, %d rejected, %d Newton iterations, "
+                         "%d factorisations), areas %.3f s, sound %.3f s, formants %.3f s\n",
+                         sp.sound.duration_s(), sp.tongue_s, st.steps, st.rejected, st.newton_iterations,
+                         st.factorizations, sp.areas_s, sp.sound_s, sp.formants_s);
             std::fputs(biomech::peakForcesReport(sp.frames, model).c_str(), stderr);
         }
         // 4. Outputs, each written atomically.
         acoustics::WavScaling scaling;
         scaling.full_scale_pa = opt->full_scale_pa;
-        acoustics::writeWav(opt->wav, sp.sound, scaling, opt->float_wav ? acoustics::SampleFormat::float32 : acoustics::SampleFormat::pcm16);
-        if (!opt->formants.empty()) writeTextFileAtomically(opt->formants, acoustics::formatFormantTrackCsv(formantTrack(sp, s)));
+        acoustics::writeWav(opt->wav, sp.sound, scaling,
+                            opt->float_wav ? acoustics::SampleFormat::float32 : acoustics::SampleFormat::pcm16);
+        if (!opt->formants.empty())
+            writeTextFileAtomically(opt->formants, acoustics::formatFormantTrackCsv(formantTrack(sp, s)));
         if (!opt->areas.empty()) writeTextFileAtomically(opt->areas, acoustics::formatAreaFunctionSequence(sp.areas));
         const biomech::TongueSurface surf = biomech::findTongueSurface(model.mesh);
         if (!opt->motion.empty()) writeTextFileAtomically(opt->motion, biomech::motionCsv(sp.frames, surf, model.mesh));
         if (!opt->contours.empty()) writeTextFileAtomically(opt->contours, biomech::contoursCsv(sp.frames, surf));
         if (!opt->forces.empty()) writeTextFileAtomically(opt->forces, biomech::forcesCsv(sp.frames, model));
         if (!opt->textgrid.empty())
-            writeTextFileAtomically(opt->textgrid, scores::formatTextGrid(sp.articulation.segments, 0, sp.articulation.end_s, sp.articulation.pitch));
+            writeTextFileAtomically(
+                opt->textgrid,
+                scores::formatTextGrid(sp.articulation.segments, 0, sp.articulation.end_s, sp.articulation.pitch));
         return static_cast<int>(kOk);
     };
 }

@@ -1,17 +1,17 @@
 // glossa simulate COMMANDS.csv [-o MOTION.csv] [--frame S] [--contours CONTOURS.csv]
 // Moves the FEM tongue under λ commands and writes EMA-like landmark tracks and contours.
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "Commands.h"
-#include "glossa/biomech/TongueFrames_csv.h"
 #include "glossa/AtomicFile.h"
 #include "glossa/CsvTable.h"
 #include "glossa/DurationLimit.h"
 #include "glossa/InputError.h"
 #include "glossa/MotorCommands.h"
+#include "glossa/biomech/TongueFrames_csv.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/biomech/TongueSurface.h"
 
@@ -27,7 +27,8 @@ struct SimulateOptions {
 // COMMANDS.csv: header time_s,<muscle>,…; λ offsets in mm (negative = activation).
 MotorCommands readCommands(const std::string& path, const biomech::TongueForces& forces) {
     const CsvTable t = readCsvTable(path);
-    if (t.columns.empty() || t.columns[0] != "time_s") throw InputError(path, t.header_line, "the first column must be time_s");
+    if (t.columns.empty() || t.columns[0] != "time_s")
+        throw InputError(path, t.header_line, "the first column must be time_s");
     MotorCommands c;
     for (size_t j = 1; j < t.columns.size(); ++j) {
         if (forces.muscleIndex(t.columns[j]) < 0) {
@@ -59,16 +60,25 @@ MotorCommands readCommands(const std::string& path, const biomech::TongueForces&
 Runner addSimulateCommand(CLI::App& app) {
     auto opt = std::make_shared<SimulateOptions>();
     CLI::App* sub = app.add_subcommand("simulate", "Move the FEM tongue under λ motor commands");
-    sub->add_option("COMMANDS", opt->commands, "CSV: time_s,<muscle>,… with λ offsets from rest in mm (negative = activation), linear between rows")->required();
+    sub->add_option(
+           "COMMANDS", opt->commands,
+           "CSV: time_s,<muscle>,… with λ offsets from rest in mm (negative = activation), linear between rows")
+        ->required();
     sub->add_option("-o,--output", opt->motion, "landmark tracks (default: standard output)");
-    sub->add_option("--frame", opt->frame_s, "output frame step, s")->capture_default_str()->check(CLI::Range(0.0001, 1.0));
+    sub->add_option("--frame", opt->frame_s, "output frame step, s")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0001, 1.0));
     sub->add_option("--contours", opt->contours, "tongue surface contours, root → tip: time_s,point,x_mm,y_mm");
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
     sub->add_option("--max-duration", opt->max_duration_s, "latest command time accepted, s (refused before any work)")
-        ->capture_default_str()->check(CLI::PositiveNumber);
-    sub->footer("MOTION: time_s,TT_x_mm,TT_y_mm,TB_x_mm,TB_y_mm,TD_x_mm,TD_y_mm,TR_x_mm,TR_y_mm,area_cm2,penetration_mm,contact_force_n\n"
-                "Frame: x towards the lips, y up (glossa head frame, docs/tongue-model.md). Muscles not named stay at rest.\n"
-                "The simulation runs from 0 s to the last command time. Exit 3 if it fails (time and element named).");
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    sub->footer(
+        "MOTION: "
+        "time_s,TT_x_mm,TT_y_mm,TB_x_mm,TB_y_mm,TD_x_mm,TD_y_mm,TR_x_mm,TR_y_mm,area_cm2,penetration_mm,contact_force_"
+        "n\n"
+        "Frame: x towards the lips, y up (glossa head frame, docs/tongue-model.md). Muscles not named stay at rest.\n"
+        "The simulation runs from 0 s to the last command time. Exit 3 if it fails (time and element named).");
     return [opt]() {
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
         biomech::SimulationSettings settings;
@@ -86,8 +96,10 @@ Runner addSimulateCommand(CLI::App& app) {
         const biomech::TongueSurface surf = biomech::findTongueSurface(model.mesh);
         const std::string motion = biomech::motionCsv(frames, surf, model.mesh);
         if (!opt->contours.empty()) writeTextFileAtomically(opt->contours, biomech::contoursCsv(frames, surf));
-        if (opt->motion.empty()) std::fwrite(motion.data(), 1, motion.size(), stdout);
-        else writeTextFileAtomically(opt->motion, motion);
+        if (opt->motion.empty())
+            std::fwrite(motion.data(), 1, motion.size(), stdout);
+        else
+            writeTextFileAtomically(opt->motion, motion);
         return static_cast<int>(kOk);
     };
 }

@@ -25,12 +25,15 @@ Runner addTransferCommand(CLI::App& app) {
     sub->add_option("AREAS", opt->areas, "area function CSV: length_cm,area_cm2, glottis first")->required();
     sub->add_flag("--lossless", opt->lossless, "hard walls, no losses, ideal open end (p = 0 at the lips)");
     sub->add_option("--spectrum", opt->spectrum, "write |U_lips/U_glottis| as CSV frequency_hz,magnitude_db");
-    sub->add_option("--fmax", opt->fmax_hz, "highest frequency of --spectrum, Hz")->capture_default_str()
+    sub->add_option("--fmax", opt->fmax_hz, "highest frequency of --spectrum, Hz")
+        ->capture_default_str()
         ->check(CLI::Range(10.0, 100000.0));
-    sub->add_option("--df", opt->df_hz, "frequency step of --spectrum, Hz")->capture_default_str()
+    sub->add_option("--df", opt->df_hz, "frequency step of --spectrum, Hz")
+        ->capture_default_str()
         ->check(CLI::Range(0.01, 1000.0));
-    sub->footer("Output (stdout): formant,frequency_hz,bandwidth_hz for formants 1..5; an empty cell\n"
-                "where no formant lies below 7 kHz. Physics: docs/acoustics.md.");
+    sub->footer(
+        "Output (stdout): formant,frequency_hz,bandwidth_hz for formants 1..5; an empty cell\n"
+        "where no formant lies below 7 kHz. Physics: docs/acoustics.md.");
     return [opt]() {
         using namespace acoustics;
         const AreaFunction af = readAreaFunction(opt->areas);

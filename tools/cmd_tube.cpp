@@ -25,22 +25,35 @@ Runner addTubeCommand(CLI::App& app) {
     auto opt = std::make_shared<TubeOptions>();
     CLI::App* sub = app.add_subcommand("tube", "Render the sound of an area function (Kelly–Lochbaum waveguide)");
     sub->add_option("AREAS", opt->areas,
-                    "area function CSV (length_cm,area_cm2) or sequence (time_s,length_cm,area_cm2)")->required();
+                    "area function CSV (length_cm,area_cm2) or sequence (time_s,length_cm,area_cm2)")
+        ->required();
     sub->add_option("-o,--output", opt->out, "output WAV (mono)")->required();
-    sub->add_option("--f0", opt->f0_hz, "fundamental frequency, Hz")->capture_default_str()->check(CLI::Range(20.0, 1000.0));
-    sub->add_option("--duration", opt->duration_s, "duration of a static shape, s")->capture_default_str()->check(CLI::Range(0.001, 600.0));
-    sub->add_option("--fs", opt->fs_hz, "output sample rate, Hz")->capture_default_str()->check(CLI::Range(8000.0, 384000.0));
-    sub->add_option("--rd", opt->rd, "LF glottal shape Rd (0.3 pressed … 2.7 breathy)")->capture_default_str()->check(CLI::Range(0.3, 2.7));
-    sub->add_option("--seed", opt->seed, "seed of the noise sources (jitter, aspiration, frication)")->capture_default_str();
+    sub->add_option("--f0", opt->f0_hz, "fundamental frequency, Hz")
+        ->capture_default_str()
+        ->check(CLI::Range(20.0, 1000.0));
+    sub->add_option("--duration", opt->duration_s, "duration of a static shape, s")
+        ->capture_default_str()
+        ->check(CLI::Range(0.001, 600.0));
+    sub->add_option("--fs", opt->fs_hz, "output sample rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::Range(8000.0, 384000.0));
+    sub->add_option("--rd", opt->rd, "LF glottal shape Rd (0.3 pressed … 2.7 breathy)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.3, 2.7));
+    sub->add_option("--seed", opt->seed, "seed of the noise sources (jitter, aspiration, frication)")
+        ->capture_default_str();
     sub->add_flag("--lossless", opt->lossless, "hard walls, no losses, ideal open end, closed glottis");
     sub->add_flag("--impulse", opt->impulse, "excite with one flow impulse instead of the voice (impulse response)");
     sub->add_flag("--no-noise", opt->no_noise, "no jitter, shimmer, aspiration, frication or bursts");
-    sub->add_option("--peak-dbfs", opt->peak_dbfs, "peak level the file is normalised to, dBFS")->capture_default_str()->check(CLI::Range(-60.0, 0.0));
+    sub->add_option("--peak-dbfs", opt->peak_dbfs, "peak level the file is normalised to, dBFS")
+        ->capture_default_str()
+        ->check(CLI::Range(-60.0, 0.0));
     sub->add_option("--full-scale-pa", opt->full_scale_pa,
                     "calibrated output: full scale = this pressure at 1 m, Pa (scaled down, never clipped, if louder)");
     sub->add_flag("--float", opt->float_wav, "32-bit float WAV instead of 16-bit PCM");
-    sub->footer("The sound is the radiated pressure at 1 m (Pa), normalised to --peak-dbfs unless\n"
-                "--full-scale-pa is given. Physics and scaling: docs/acoustics.md.");
+    sub->footer(
+        "The sound is the radiated pressure at 1 m (Pa), normalised to --peak-dbfs unless\n"
+        "--full-scale-pa is given. Physics and scaling: docs/acoustics.md.");
     return [opt]() {
         using namespace acoustics;
         const AreaFunctionSequence seq = readAreaFunctionFile(opt->areas);
@@ -61,7 +74,8 @@ Runner addTubeCommand(CLI::App& app) {
         WavScaling scaling;
         scaling.peak_dbfs = opt->peak_dbfs;
         scaling.full_scale_pa = opt->full_scale_pa;
-        const double factor = writeWav(opt->out, w, scaling, opt->float_wav ? SampleFormat::float32 : SampleFormat::pcm16);
+        const double factor =
+            writeWav(opt->out, w, scaling, opt->float_wav ? SampleFormat::float32 : SampleFormat::pcm16);
         if (opt->full_scale_pa > 0 && factor < 1 / opt->full_scale_pa)
             std::cerr << "tube: the sound exceeds " << opt->full_scale_pa << " Pa; scaled down by "
                       << 20 * std::log10(factor * opt->full_scale_pa) << " dB to avoid clipping\n";

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds glossa with its tests and runs them all (ctest), then
+# Installs what is missing, checks the C++ formatting (tools/format.sh --check), builds glossa
+# with its tests and runs them all (ctest), then
 #   - the same Release build and tests with clang++ (both compilers build with -Werror);
 #   - the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   - every reader under libFuzzer for 30 s each (tools/fuzz.sh --ci).
@@ -7,6 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
+# Every C++ file as clang-format writes it (.clang-format; tools/format.sh rewrites them).
+bash tools/format.sh --check
 jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGLOSSA_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"

@@ -11,9 +11,9 @@
 namespace glossa {
 
 struct MotorCommands {
-    std::vector<std::string> muscles;               // names, e.g. "GGP"
-    std::vector<double> time_s;                     // strictly increasing
-    std::vector<std::vector<double>> offset_m;      // offset_m[row][muscle]
+    std::vector<std::string> muscles;           // names, e.g. "GGP"
+    std::vector<double> time_s;                 // strictly increasing
+    std::vector<std::vector<double>> offset_m;  // offset_m[row][muscle]
 
     // The offsets at time t, in the order of `muscles`.
     std::vector<double> at(double t) const {

@@ -30,27 +30,27 @@ TEST(AreaFunctionIo, ReadsSingleShapeInSI) {
 }
 
 TEST(AreaFunctionIo, ReadsSequenceFrames) {
-    const auto seq = parseAreaFunctionText(
-        "time_s,length_cm,area_cm2\n0,1,3\n0,1,3\n0.5,1,2\n0.5,1,2\n0.5,1,1\n", "t.csv");
+    const auto seq =
+        parseAreaFunctionText("time_s,length_cm,area_cm2\n0,1,3\n0,1,3\n0.5,1,2\n0.5,1,2\n0.5,1,1\n", "t.csv");
     ASSERT_EQ(seq.frames.size(), 2u);
     EXPECT_EQ(seq.frames[1].sections(), 3);
     EXPECT_DOUBLE_EQ(seq.time_s[1], 0.5);
 }
 
 TEST(AreaFunctionIo, RejectsBadInputAtTheRightLine) {
-    EXPECT_EQ(errorLine(""), 0);                                          // empty
-    EXPECT_EQ(errorLine("length,area\n1,2\n"), 1);                        // unknown header
-    EXPECT_EQ(errorLine("length_cm\n1\n"), 1);                            // missing column
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1,x\n"), 3);            // non-numeric
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\nnan,2\n"), 3);          // NaN
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n0,2\n"), 3);            // zero length
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n-1,2\n"), 3);           // negative length
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1,-0.1\n"), 3);         // negative area
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n"), 2);                 // fewer than 2 sections
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1\n"), 3);              // missing field
-    EXPECT_EQ(errorLine("length_cm,area_cm2\n"), 1);                      // header only
+    EXPECT_EQ(errorLine(""), 0);                                   // empty
+    EXPECT_EQ(errorLine("length,area\n1,2\n"), 1);                 // unknown header
+    EXPECT_EQ(errorLine("length_cm\n1\n"), 1);                     // missing column
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1,x\n"), 3);     // non-numeric
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\nnan,2\n"), 3);   // NaN
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n0,2\n"), 3);     // zero length
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n-1,2\n"), 3);    // negative length
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1,-0.1\n"), 3);  // negative area
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n"), 2);          // fewer than 2 sections
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n1,2\n1\n"), 3);       // missing field
+    EXPECT_EQ(errorLine("length_cm,area_cm2\n"), 1);               // header only
     EXPECT_EQ(errorLine("time_s,length_cm,area_cm2\n0.2,1,2\n0.2,1,2\n0.1,1,2\n0.1,1,2\n"), 4);  // decreasing time
-    EXPECT_EQ(errorLine(std::string("length_cm,area_cm2\n1,2\n\0\0", 25)), 1);  // binary
+    EXPECT_EQ(errorLine(std::string("length_cm,area_cm2\n1,2\n\0\0", 25)), 1);                   // binary
 }
 
 TEST(AreaFunctionIo, ZeroAreaIsAnOcclusionNotAnError) {

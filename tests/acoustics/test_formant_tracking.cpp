@@ -46,7 +46,10 @@ TEST(LpcRoots, FindsKnownRootsAndReflectsOutsideOnes) {
     std::vector<std::complex<double>> poly = {1.0};
     for (auto r : want) {
         std::vector<std::complex<double>> next(poly.size() + 1, 0.0);
-        for (size_t i = 0; i < poly.size(); ++i) { next[i] += poly[i]; next[i + 1] -= r * poly[i]; }
+        for (size_t i = 0; i < poly.size(); ++i) {
+            next[i] += poly[i];
+            next[i + 1] -= r * poly[i];
+        }
         poly = next;
     }
     std::vector<double> a;
@@ -171,7 +174,8 @@ TEST_F(AgainstPraat, EspeakEnglishAndFrench) {
 
 TEST_F(AgainstPraat, GlossaWaveguideOutput) {
     AreaFunction a = twoTube(1, 9, 7, 8), i = twoTube(8, 9, 1, 6);
-    const Waveform w = renderSound({{0.0, 0.3, 1.2, 1.5}, {a, a, i, i}}, SourceControls::constant(110), 0, 1.5, RenderSettings{});
+    const Waveform w =
+        renderSound({{0.0, 0.3, 1.2, 1.5}, {a, a, i, i}}, SourceControls::constant(110), 0, 1.5, RenderSettings{});
     const std::string wav = tempPath("glide.wav");
     writeWav(wav, w);
     expectAgreesWithPraat(wav);
@@ -183,10 +187,13 @@ TEST_F(AgainstPraat, PraatOpensFormantFile) {
                       info = tempPath("count.txt");
     ASSERT_EQ(run("espeak-ng -w '" + wav + "' 'Praat should read this file.'"), 0);
     ASSERT_EQ(run("'" + glossaProgram() + "' formants '" + wav + "' --format praat -o '" + out + "'"), 0);
-    glossa::writeTextFileAtomically(script, "form F\n sentence file x\nendform\nf = Read from file: file$\n"
-                                            "n = Get number of frames\nwriteInfoLine: n\n");
+    glossa::writeTextFileAtomically(script,
+                                    "form F\n sentence file x\nendform\nf = Read from file: file$\n"
+                                    "n = Get number of frames\nwriteInfoLine: n\n");
     const std::string praat = std::system("command -v praat_nogui >/dev/null 2>&1") == 0 ? "praat_nogui" : "praat";
-    ASSERT_EQ(std::system((praat + " --no-pref-files --run '" + script + "' '" + out + "' > '" + info + "' 2>&1").c_str()), 0);
+    ASSERT_EQ(
+        std::system((praat + " --no-pref-files --run '" + script + "' '" + out + "' > '" + info + "' 2>&1").c_str()),
+        0);
     std::ifstream in(info);
     long n = -1;
     in >> n;

@@ -59,7 +59,8 @@ TEST(MidSagittalToAreaFunction, ObliqueLinesAreCorrectedToTheWidthAcrossTheMidli
     for (auto& g : s.grid.lines) g.outer.x_m += 0.05 * std::tan(30 * std::numbers::pi / 180);  // lines tilted 30°
     std::vector<SagittalCut> cuts;
     midSagittalToAreaFunction(s.grid, s.outline, {}, &cuts);
-    for (size_t k = 2; k + 2 < cuts.size(); ++k) EXPECT_NEAR(cuts[k].width_m, 0.010, 1e-9) << k;  // d·cos 30° ⋅ 1/cos 30°
+    for (size_t k = 2; k + 2 < cuts.size(); ++k)
+        EXPECT_NEAR(cuts[k].width_m, 0.010, 1e-9) << k;  // d·cos 30° ⋅ 1/cos 30°
 }
 
 TEST(MidSagittalToAreaFunction, ATongueAtTheWallClosesTheTract) {

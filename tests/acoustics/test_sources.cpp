@@ -99,12 +99,13 @@ TEST(ClosedTractVoicing, CavityPressureDriveAndWallFlowFollowTheirEquations) {
         t += T;
         if (wall_at_tau < 0 && t >= tau) wall_at_tau = w;
         if (drive_half < 0 && t >= 0.5 * t_stop) drive_half = v.drive();
-        EXPECT_NEAR(v.cavityPressure_pa(), std::min(U * t / s.compliance_m3_pa, s.lung_pressure_pa), 1e-6 * s.lung_pressure_pa);
+        EXPECT_NEAR(v.cavityPressure_pa(), std::min(U * t / s.compliance_m3_pa, s.lung_pressure_pa),
+                    1e-6 * s.lung_pressure_pa);
     }
     EXPECT_NEAR(t, t_stop, 2 * T);
     EXPECT_NEAR(wall_at_tau / U, 1 - std::exp(-1.0), 0.01);  // 63 % after one time constant
-    EXPECT_NEAR(drive_half, std::sqrt(0.5), 0.01);              // √ of the transglottal pressure's share
-    const double p0 = v.cavityPressure_pa();                     // release: vents in vent_time_s
+    EXPECT_NEAR(drive_half, std::sqrt(0.5), 0.01);           // √ of the transglottal pressure's share
+    const double p0 = v.cavityPressure_pa();                 // release: vents in vent_time_s
     for (double tv = 0; tv < s.vent_time_s - 0.5 * T; tv += T) v.tick(0, 1.0, T);
     EXPECT_NEAR(v.cavityPressure_pa() / p0, std::exp(-1.0), 0.01);
     ClosedTractSettings off;

@@ -40,9 +40,12 @@ TEST(TransferFunction, LosslessTubesMatchAnalyticTable) {
         std::getline(ss, freqs, '\t');
         AreaFunction af;
         double L, A1, L1, A2, L2;
-        if (std::sscanf(geometry.c_str(), "L=%lf", &L) == 1) af = AreaFunction::uniform(70, L / 70 * 1e-2, 3e-4);
-        else if (std::sscanf(geometry.c_str(), "A1=%lf L1=%lf A2=%lf L2=%lf", &A1, &L1, &A2, &L2) == 4) af = twoTube(A1, L1, A2, L2);
-        else FAIL() << "cannot read geometry " << geometry;
+        if (std::sscanf(geometry.c_str(), "L=%lf", &L) == 1)
+            af = AreaFunction::uniform(70, L / 70 * 1e-2, 3e-4);
+        else if (std::sscanf(geometry.c_str(), "A1=%lf L1=%lf A2=%lf L2=%lf", &A1, &L1, &A2, &L2) == 4)
+            af = twoTube(A1, L1, A2, L2);
+        else
+            FAIL() << "cannot read geometry " << geometry;
         FormantSearch search;
         search.max_hz = 6000;
         search.max_formants = 8;

@@ -22,7 +22,10 @@ RenderSettings impulseSettings(const TractAcoustics& ac) {
     return rs;
 }
 
-struct Shape { const char* name; AreaFunction af; };
+struct Shape {
+    const char* name;
+    AreaFunction af;
+};
 
 std::vector<Shape> shapes() {
     AreaFunction t169 = AreaFunction::uniform(40, 0.169 / 40, 3e-4);  // not a multiple of Δz
@@ -34,13 +37,16 @@ std::vector<Shape> shapes() {
 
 // The spectral peaks of the waveguide's impulse response (duration_s long) lie within `tolerance`
 // of the transfer function's first `formants` poles, searched within ±`window` of each.
-void expectImpulsePeaksAtPoles(const TractAcoustics& ac, double duration_s, int formants, double window, double tolerance) {
+void expectImpulsePeaksAtPoles(const TractAcoustics& ac, double duration_s, int formants, double window,
+                               double tolerance) {
     for (const auto& s : shapes()) {
-        const Waveform ir = renderSound({{0.0}, {s.af}}, SourceControls::constant(100), 0, duration_s, impulseSettings(ac));
+        const Waveform ir =
+            renderSound({{0.0}, {s.af}}, SourceControls::constant(100), 0, duration_s, impulseSettings(ac));
         const auto fm = areaFunctionFormants(s.af, ac);
         for (int k = 0; k < formants; ++k) {
             const double f = fm[k].frequency_hz;
-            EXPECT_NEAR(spectralPeak(ir, (1 - window) * f, (1 + window) * f), f, tolerance * f) << s.name << " F" << k + 1;
+            EXPECT_NEAR(spectralPeak(ir, (1 - window) * f, (1 + window) * f), f, tolerance * f)
+                << s.name << " F" << k + 1;
         }
     }
 }
@@ -113,7 +119,8 @@ TEST(Waveguide, OcclusionIsSilentAndReleaseBursts) {
     RenderSettings no_burst = rs;
     no_burst.noise.bursts = false;
     const Waveform quiet = renderSound(stop, voiceless, 0, 0.6, no_burst);
-    const size_t r = static_cast<size_t>(0.30 * burst.sample_rate_hz), e = static_cast<size_t>(0.34 * burst.sample_rate_hz);
+    const size_t r = static_cast<size_t>(0.30 * burst.sample_rate_hz),
+                 e = static_cast<size_t>(0.34 * burst.sample_rate_hz);
     EXPECT_GT(rms(burst.samples, r, e), 1e3 * (rms(burst.samples, r / 2, r - 100) + 1e-12));
     EXPECT_GT(rms(burst.samples, r, e), 100 * (rms(quiet.samples, r, e) + 1e-12));
 }

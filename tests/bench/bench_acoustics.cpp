@@ -31,8 +31,8 @@ void BM_Waveguide44(benchmark::State& state) {
         tract.tick(in.data(), out.data(), 44100);
         benchmark::DoNotOptimize(out.data());
     }
-    state.counters["rtf"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+    state.counters["rtf"] =
+        benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Waveguide44)->Unit(benchmark::kMillisecond);
 
@@ -41,8 +41,8 @@ void BM_RenderStatic(benchmark::State& state) {
     const AreaFunctionSequence seq{{0.0}, {schwa44()}};
     RenderSettings rs;
     for (auto _ : state) benchmark::DoNotOptimize(renderSound(seq, SourceControls::constant(110), 0, 1, rs));
-    state.counters["rtf"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+    state.counters["rtf"] =
+        benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RenderStatic)->Unit(benchmark::kMillisecond);
 
@@ -54,8 +54,8 @@ void BM_RenderGlide(benchmark::State& state) {
     const AreaFunctionSequence seq{{0.0, 1.0}, {a, b}};
     RenderSettings rs;
     for (auto _ : state) benchmark::DoNotOptimize(renderSound(seq, SourceControls::constant(110), 0, 1, rs));
-    state.counters["rtf"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+    state.counters["rtf"] =
+        benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RenderGlide)->Unit(benchmark::kMillisecond);
 
@@ -84,8 +84,8 @@ void BM_TrackOneMinute(benchmark::State& state) {
     const AreaFunctionSequence seq{{0.0, 30.0, 60.0}, {a, b, a}};
     const Waveform w = renderSound(seq, SourceControls::constant(110), 0, 60, RenderSettings{});
     for (auto _ : state) benchmark::DoNotOptimize(soundToFormants(w));
-    state.counters["rtf"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate |
-                                                         benchmark::Counter::kInvert);
+    state.counters["rtf"] =
+        benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_TrackOneMinute)->Unit(benchmark::kMillisecond);
 

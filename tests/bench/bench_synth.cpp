@@ -16,7 +16,8 @@ namespace {
 void render(benchmark::State& state, const char* name, bool formants) {
     const biomech::TongueModel model = biomech::readTongueModel(biomech::defaultTongueModelPath());
     const scores::TargetTable targets = scores::readTargetTable(scores::defaultTargetTablePath());
-    const scores::Score score = scores::readScore(std::string(GLOSSA_SOURCE_DIR) + "/scores/examples/" + name + ".score");
+    const scores::Score score =
+        scores::readScore(std::string(GLOSSA_SOURCE_DIR) + "/scores/examples/" + name + ".score");
     synth::SpeechSettings s;
     s.formants = formants;
     double audio_s = 0, tongue_s = 0;
@@ -26,7 +27,8 @@ void render(benchmark::State& state, const char* name, bool formants) {
         tongue_s = sp.tongue_s;
         benchmark::DoNotOptimize(sp.sound.samples.data());
     }
-    state.counters["rtf"] = benchmark::Counter(audio_s * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["rtf"] =
+        benchmark::Counter(audio_s * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     state.counters["tongue_s"] = tongue_s;  // of the last iteration
 }
 

@@ -44,7 +44,8 @@ TEST(Hyperelastic, StressAndTangentMatchFiniteDifferences) {
                 EXPECT_NEAR(st.P(c / 2, c % 2), (p.energy - m.energy) / (2 * h), 1e-5 * (1 + st.P.norm())) << name;
                 const Matrix2 dP = (p.P - m.P) / (2 * h);
                 for (int r = 0; r < 4; ++r)
-                    EXPECT_NEAR(st.A(r, c), dP(r / 2, r % 2), 1e-5 * (1 + st.A.norm())) << name << " A(" << r << "," << c << ")";
+                    EXPECT_NEAR(st.A(r, c), dP(r / 2, r % 2), 1e-5 * (1 + st.A.norm()))
+                        << name << " A(" << r << "," << c << ")";
             }
         }
 }
@@ -90,7 +91,8 @@ TEST(FemBody, LargeRigidRotationGivesNoStress) {
     Eigen::Matrix2d R;
     R << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
     Vector x = body.referencePositions();
-    for (int n = 0; n < body.mesh().nodeCount(); ++n) x.segment<2>(2 * n) = R * x.segment<2>(2 * n) + Eigen::Vector2d(0.05, -0.03);
+    for (int n = 0; n < body.mesh().nodeCount(); ++n)
+        x.segment<2>(2 * n) = R * x.segment<2>(2 * n) + Eigen::Vector2d(0.05, -0.03);
     Vector f;
     ASSERT_TRUE(body.internalForces(x, f, nullptr));
     const double force_scale = body.material().shear_pa() * 0.02 * 0.01;  // μ·L·t
@@ -187,10 +189,10 @@ TEST(FemBody, CompressedBlockKeepsItsArea) {
     std::vector<bool> fixed(body.dofs(), false);
     Vector x = body.referencePositions();
     for (int i = 0; i <= 8; ++i) {
-        fixed[2 * i + 1] = true;             // bottom: y fixed, x free
-        fixed[2 * (72 + i) + 1] = true;      // top: y prescribed
+        fixed[2 * i + 1] = true;         // bottom: y fixed, x free
+        fixed[2 * (72 + i) + 1] = true;  // top: y prescribed
     }
-    fixed[0] = true;                          // one x fixed (no rigid sliding)
+    fixed[0] = true;  // one x fixed (no rigid sliding)
     for (int step = 1; step <= 10; ++step) {
         // Displacement control: scale the previous solution to the new height (a predictor that
         // keeps Newton in its basin), the top row then holds exactly the prescribed height.
@@ -200,7 +202,8 @@ TEST(FemBody, CompressedBlockKeepsItsArea) {
     }
     std::vector<Eigen::Vector2d> pos(body.mesh().nodeCount());
     for (int n = 0; n < body.mesh().nodeCount(); ++n) pos[n] = x.segment<2>(2 * n);
-    EXPECT_NEAR(body.mesh().area(pos), a0, 0.01 * a0) << "area change " << 100 * (body.mesh().area(pos) / a0 - 1) << " %";
+    EXPECT_NEAR(body.mesh().area(pos), a0, 0.01 * a0)
+        << "area change " << 100 * (body.mesh().area(pos) / a0 - 1) << " %";
     EXPECT_GT(x[2 * 8] - 0.02, 0.0015);  // and it bulged sideways (≈ 10 %)
 }
 

@@ -51,7 +51,8 @@ Track strokes(const std::vector<Stroke>& list, double end_s) {
 
 // A closing movement (12 mm up and forward in 200 ms), a hold, an opening (8 mm down and back
 // in 150 ms): the /aka/ shape of a dorsum track.
-const std::vector<Stroke> kCloseOpen = {{0.10, 0.20, 0.012, std::numbers::pi / 6}, {0.50, 0.15, 0.008, -2 * std::numbers::pi / 3}};
+const std::vector<Stroke> kCloseOpen = {{0.10, 0.20, 0.012, std::numbers::pi / 6},
+                                        {0.50, 0.15, 0.008, -2 * std::numbers::pi / 3}};
 
 // How far a measured movement may be from the closed form: onset, offset and peak time within
 // time_s (the duration within twice that), amplitude, peak speed and c index within rel.
@@ -184,10 +185,11 @@ TEST(Movements, LowPassIsZeroPhaseAndKeepsRampsAndLevels) {
         slow.push_back(std::sin(2 * std::numbers::pi * 2 * i / fs));
         at_cutoff.push_back(std::sin(2 * std::numbers::pi * 20 * i / fs));
     }
-    const auto r = lowpassZeroPhase(ramp, fs, 20), s = lowpassZeroPhase(slow, fs, 20), c = lowpassZeroPhase(at_cutoff, fs, 20);
+    const auto r = lowpassZeroPhase(ramp, fs, 20), s = lowpassZeroPhase(slow, fs, 20),
+               c = lowpassZeroPhase(at_cutoff, fs, 20);
     for (size_t i = 0; i < ramp.size(); ++i) EXPECT_NEAR(r[i], ramp[i], 1e-7) << i;  // the ends too
     for (size_t i = 50; i < 350; ++i) {
-        EXPECT_NEAR(s[i], slow[i], 2e-4) << i;         // 2 Hz: no lag, no loss
+        EXPECT_NEAR(s[i], slow[i], 2e-4) << i;             // 2 Hz: no lag, no loss
         EXPECT_NEAR(c[i], 0.5 * at_cutoff[i], 1e-3) << i;  // −3 dB per pass: half the amplitude
     }
 }

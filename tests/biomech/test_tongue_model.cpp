@@ -17,8 +17,8 @@ namespace {
 
 TEST(TongueModel, ShippedModelHasTheGipsaMidSagittalGeometry) {
     const TongueModel m = readTongueModel(defaultTongueModelPath());
-    EXPECT_EQ(m.mesh.nodeCount(), 120);    // gipsa-tongue3d/README.md: 120 nodes,
-    EXPECT_EQ(m.mesh.elementCount(), 102); // 102 quadrilaterals,
+    EXPECT_EQ(m.mesh.nodeCount(), 120);                          // gipsa-tongue3d/README.md: 120 nodes,
+    EXPECT_EQ(m.mesh.elementCount(), 102);                       // 102 quadrilaterals,
     EXPECT_NEAR(m.mesh.area(m.mesh.nodes_m) * 1e4, 28.3, 0.05);  // 28.3 cm² in all
     for (int e = 0; e < m.mesh.elementCount(); ++e) EXPECT_GT(m.mesh.elementArea(e, m.mesh.nodes_m), 0) << e;
     EXPECT_NO_THROW(FemBody(m.mesh, m.material));  // every element valid and counter-clockwise
@@ -34,7 +34,10 @@ TEST(TongueModel, AddedAnatomyIsInPlace) {
     const TongueModel m = readTongueModel(defaultTongueModelPath());
     ASSERT_TRUE(m.landmarks.count("upper_incisor_tip") && m.landmarks.count("glottis"));
     double front = -1e9, bottom = 1e9;
-    for (const auto& p : m.mesh.nodes_m) { front = std::max(front, p.x()); bottom = std::min(bottom, p.y()); }
+    for (const auto& p : m.mesh.nodes_m) {
+        front = std::max(front, p.x());
+        bottom = std::min(bottom, p.y());
+    }
     const Eigen::Vector2d incisor = m.landmarks.at("upper_incisor_tip"), glottis = m.landmarks.at("glottis");
     EXPECT_GT(incisor.x(), front + 0.005);
     EXPECT_LT(incisor.y(), m.walls[0].points_m[1].y());
@@ -56,7 +59,10 @@ TEST(TongueModel, HasTheTwoDimensionalMuscleSet) {
         for (const auto& f : mu->fibers) EXPECT_GT(m.fiberLength(f, m.mesh.nodes_m), 0.005) << name;
     }
     double back = 1e9, top = -1e9;
-    for (const auto& p : m.mesh.nodes_m) { back = std::min(back, p.x()); top = std::max(top, p.y()); }
+    for (const auto& p : m.mesh.nodes_m) {
+        back = std::min(back, p.x());
+        top = std::max(top, p.y());
+    }
     for (const auto& f : m.muscle("STY")->fibers) {
         const FiberPoint& styloid = f.points.back();
         ASSERT_EQ(styloid.kind, FiberPoint::Kind::fixed);
@@ -67,8 +73,8 @@ TEST(TongueModel, HasTheTwoDimensionalMuscleSet) {
 
 TEST(TongueModel, BadFilesAreInputErrors) {
     // A folder of this test's own (parallel tests and other users share the temporary folder).
-    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                      ("glossa-TongueModel-" + std::to_string(::getpid()));
+    const std::filesystem::path dir =
+        std::filesystem::path(::testing::TempDir()) / ("glossa-TongueModel-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string path = (dir / "bad_model.json").string();
     {
@@ -78,9 +84,7 @@ TEST(TongueModel, BadFilesAreInputErrors) {
     try {
         readTongueModel(path);
         FAIL() << "accepted invalid JSON";
-    } catch (const glossa::InputError& e) {
-        EXPECT_EQ(e.line(), 4);
-    }
+    } catch (const glossa::InputError& e) { EXPECT_EQ(e.line(), 4); }
     {
         std::ofstream out(path);
         out << "{\"format\": \"glossa-tongue-2d\", \"nodes\": [[0,0]], \"elements\": [[0,1,2,3]]}";

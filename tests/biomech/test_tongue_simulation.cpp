@@ -55,8 +55,12 @@ TEST(TongueForces, JacobianMatchesFiniteDifferences) {
     const double h = 1e-8;
     double worst_x = 0, worst_v = 0;
     for (int c = 0; c < n; ++c) {
-        Vector xp = x, xm = x, vp = v, vm = v, fp = Vector::Zero(n), fm = Vector::Zero(n), gp = Vector::Zero(n), gm = Vector::Zero(n);
-        xp[c] += h; xm[c] -= h; vp[c] += h; vm[c] -= h;
+        Vector xp = x, xm = x, vp = v, vm = v, fp = Vector::Zero(n), fm = Vector::Zero(n), gp = Vector::Zero(n),
+               gm = Vector::Zero(n);
+        xp[c] += h;
+        xm[c] -= h;
+        vp[c] += h;
+        vm[c] -= h;
         forces.add(xp, v, lambda, fp, nullptr, nullptr, nullptr, nullptr, nullptr);
         forces.add(xm, v, lambda, fm, nullptr, nullptr, nullptr, nullptr, nullptr);
         forces.add(x, vp, lambda, gp, nullptr, nullptr, nullptr, nullptr, nullptr);
@@ -122,7 +126,8 @@ TEST(TongueSimulation, SymmetricFactorisationIsAsAccurateAsLu) {
     MotorCommands c;
     c.muscles = {"GGP", "STY", "HG", "IL"};
     c.time_s = {0, 0.08, 0.25, 0.33, 0.5};
-    c.offset_m = {{0, 0, 0, 0}, {-0.015, -0.060, 0, 0}, {-0.015, -0.060, 0, 0}, {0, 0, -0.03, -0.033}, {0, 0, -0.03, -0.033}};
+    c.offset_m = {
+        {0, 0, 0, 0}, {-0.015, -0.060, 0, 0}, {-0.015, -0.060, 0, 0}, {0, 0, -0.03, -0.033}, {0, 0, -0.03, -0.033}};
     SimulationSettings lu_only, tight;
     lu_only.symmetric_factorisation = false;
     tight.tolerance_m = 2e-6;
@@ -154,20 +159,25 @@ TEST(TongueSimulation, RestIsAnEquilibrium) {
     EXPECT_LT(drift, 1e-4);
 }
 
-struct Expect { const char* muscle; int landmark; int axis; double sign; };  // landmark 0 TT 1 TB 2 TD 3 TR
+struct Expect {
+    const char* muscle;
+    int landmark;
+    int axis;
+    double sign;
+};  // landmark 0 TT 1 TB 2 TD 3 TR
 
 // Criterion 2: each muscle alone, −15 mm reached at 50 ms and held 0.5 s, moves its landmarks
 // by more than 1 mm the way anatomy says; it settles within 0.3 s; area within 2 %;
 // penetration ≤ 0.5 mm; no element inverts (the run would throw).
 TEST(TongueMuscles, EachMuscleMovesTheTongueAsAnatomySays) {
     const std::vector<std::vector<Expect>> expectations = {
-        {{"GGP", 3, 0, +1}, {"GGP", 2, 1, +1}},   // root forward, dorsum up
-        {{"GGA", 1, 1, -1}},                      // blade down
-        {{"STY", 2, 0, -1}, {"STY", 2, 1, +1}},   // dorsum back and up
-        {{"HG", 2, 0, -1}, {"HG", 2, 1, -1}},     // dorsum back and down
-        {{"SL", 0, 1, +1}},                       // tip up
-        {{"IL", 0, 1, -1}},                       // tip down
-        {{"VERT", 1, 1, -1}}};                    // blade down (flattened)
+        {{"GGP", 3, 0, +1}, {"GGP", 2, 1, +1}},  // root forward, dorsum up
+        {{"GGA", 1, 1, -1}},                     // blade down
+        {{"STY", 2, 0, -1}, {"STY", 2, 1, +1}},  // dorsum back and up
+        {{"HG", 2, 0, -1}, {"HG", 2, 1, -1}},    // dorsum back and down
+        {{"SL", 0, 1, +1}},                      // tip up
+        {{"IL", 0, 1, -1}},                      // tip down
+        {{"VERT", 1, 1, -1}}};                   // blade down (flattened)
     const double area0 = model().mesh.area(model().mesh.nodes_m);
     for (const auto& group : expectations) {
         MotorCommands c;
@@ -180,7 +190,8 @@ TEST(TongueMuscles, EachMuscleMovesTheTongueAsAnatomySays) {
         for (const Expect& e : group) {
             const int node = r.surface.landmarks[e.landmark];
             const double moved = e.sign * (last.x[node][e.axis] - first.x[node][e.axis]);
-            EXPECT_GT(moved, 0.001) << e.muscle << " " << TongueSurface::kLandmarkNames[e.landmark] << (e.axis ? " y" : " x");
+            EXPECT_GT(moved, 0.001) << e.muscle << " " << TongueSurface::kLandmarkNames[e.landmark]
+                                    << (e.axis ? " y" : " x");
         }
         double unsettled = 0, worst_area = 0, worst_pen = 0;
         for (const auto& f : r.frames) {

@@ -15,8 +15,7 @@ int readAnything(const uint8_t* data, size_t size, Read read) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     try {
         read(text);
-    } catch (const InputError&) {
-    }
+    } catch (const InputError&) {}
     return 0;
 }
 

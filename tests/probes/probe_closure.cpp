@@ -69,7 +69,8 @@ void run(const Variant& v, const std::vector<std::string>& muscles, const std::v
     std::vector<acoustics::SagittalCut> cuts;
     const double area = tract.areaFunction(f.x, LipTube{}, &cuts).minArea_m2();
     // Where the tract is narrowest: the wall end of that cut (x towards the lips, y up).
-    const auto narrowest = std::min_element(cuts.begin(), cuts.end(), [](const auto& a, const auto& b) { return a.area_m2 < b.area_m2; });
+    const auto narrowest =
+        std::min_element(cuts.begin(), cuts.end(), [](const auto& a, const auto& b) { return a.area_m2 < b.area_m2; });
     double hyoid = 0;
     for (int n : model.hyoid_nodes) hyoid += model.hyoid_stiffness_n_m * (f.x[n] - model.mesh.nodes_m[n]).norm();
     std::string names;
@@ -93,11 +94,26 @@ int main(int argc, char** argv) {
         std::vector<double> lambda;
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
-            if (a == "--x2") { x2 = true; continue; }
-            if (a == "--nostiff") { nostiff = true; continue; }
-            if (a == "--rest-damping") { restdamp = true; continue; }
-            if (a.rfind("--beta=", 0) == 0) { beta = std::stod(a.substr(7)); continue; }
-            if (a.rfind("--vmax=", 0) == 0) { vmax = std::stod(a.substr(7)); continue; }
+            if (a == "--x2") {
+                x2 = true;
+                continue;
+            }
+            if (a == "--nostiff") {
+                nostiff = true;
+                continue;
+            }
+            if (a == "--rest-damping") {
+                restdamp = true;
+                continue;
+            }
+            if (a.rfind("--beta=", 0) == 0) {
+                beta = std::stod(a.substr(7));
+                continue;
+            }
+            if (a.rfind("--vmax=", 0) == 0) {
+                vmax = std::stod(a.substr(7));
+                continue;
+            }
             const auto eq = a.find('=');
             muscles.push_back(a.substr(0, eq));
             lambda.push_back(std::stod(a.substr(eq + 1)) * 1e-3);
@@ -116,18 +132,26 @@ int main(int argc, char** argv) {
     }
     const std::vector<Variant> variants = {
         {"shipped (saturated)", [](TongueModel&, SimulationSettings&) {}},
-        {"one side's forces", [](TongueModel& m, SimulationSettings&) {  // the shipped model sums both sides
+        {"one side's forces",
+         [](TongueModel& m, SimulationSettings&) {  // the shipped model sums both sides
              for (auto& mu : m.muscles)
                  if (mu.name != "SL") mu.max_force_n /= 2;
          }},
-        {"rest-tangent damping", [](TongueModel&, SimulationSettings& s) { s.tissue_damping = SimulationSettings::TissueDamping::rest; }},
+        {"rest-tangent damping",
+         [](TongueModel&, SimulationSettings& s) { s.tissue_damping = SimulationSettings::TissueDamping::rest; }},
         {"no stiffening", [](TongueModel&, SimulationSettings& s) { s.forces.muscle.max_stiffening = 1; }},
         {"no hyoid springs", [](TongueModel& m, SimulationSettings&) { m.hyoid_stiffness_n_m = 0; }},
         {"poisson 0.45", [](TongueModel& m, SimulationSettings&) { m.material.poisson = 0.45; }},
         {"poisson 0.3", [](TongueModel& m, SimulationSettings&) { m.material.poisson = 0.3; }},
-        {"tissue /2", [](TongueModel& m, SimulationSettings&) { m.material.c10_pa /= 2; m.material.c20_pa /= 2; }},
+        {"tissue /2",
+         [](TongueModel& m, SimulationSettings&) {
+             m.material.c10_pa /= 2;
+             m.material.c20_pa /= 2;
+         }},
     };
-    std::printf("variant,muscles,gap_mm,min_area_cm2,place_x_mm,place_y_mm,contact_n,penetration_mm,forces_n...,hyoid_n,drift_mm,moved_after_350ms_mm\n");
+    std::printf(
+        "variant,muscles,gap_mm,min_area_cm2,place_x_mm,place_y_mm,contact_n,penetration_mm,forces_n...,hyoid_n,drift_"
+        "mm,moved_after_350ms_mm\n");
     for (const auto& v : variants) {
         run(v, {"STY", "GGP"}, {-0.100, -0.100});
         run(v, {"STY"}, {-0.100});

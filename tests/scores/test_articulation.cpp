@@ -36,9 +36,7 @@ aspiration_ms = 30
 int errorLine(const std::string& text) {
     try {
         parseTargetTable(text, "t.toml");
-    } catch (const InputError& e) {
-        return e.line();
-    }
+    } catch (const InputError& e) { return e.line(); }
     return -1;
 }
 
@@ -62,12 +60,12 @@ TEST(TargetTable, ReadsTargetsInSIUnits) {
 }
 
 TEST(TargetTable, ProblemsAreReportedAtTheirLine) {
-    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.x]\nlambda_mm = {}\n"), 2);              // unknown phoneme
-    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.a]\nlambda_mm = { HG = 'x' }\n"), 3);     // not a number
-    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.a]\nlip_height_mm = 99\n"), 3);           // out of range
-    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.a]\ncolour = 1\n"), 3);                    // unknown key
-    EXPECT_EQ(errorLine("[phoneme.a]\nlambda_mm = {}\n"), 0);                             // no silence target
-    EXPECT_EQ(errorLine("[phoneme._]\nlambda_mm = {\n"), 2);                              // TOML syntax
+    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.x]\nlambda_mm = {}\n"), 2);            // unknown phoneme
+    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.a]\nlambda_mm = { HG = 'x' }\n"), 3);  // not a number
+    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.a]\nlip_height_mm = 99\n"), 3);        // out of range
+    EXPECT_EQ(errorLine("[phoneme._]\n[phoneme.a]\ncolour = 1\n"), 3);                // unknown key
+    EXPECT_EQ(errorLine("[phoneme.a]\nlambda_mm = {}\n"), 0);                         // no silence target
+    EXPECT_EQ(errorLine("[phoneme._]\nlambda_mm = {\n"), 2);                          // TOML syntax
     EXPECT_EQ(errorLine("[timing]\nlead_ms = 1\n[phoneme._]\n[phoneme.a]\nglottis = \"hum\"\n"), 5);
 }
 
@@ -103,14 +101,16 @@ TEST(Articulation, ASwitchBeforeTheRampEndsStartsFromWhereLambdaIs) {
 
 TEST(Articulation, RateScalesTheTimingOnly) {
     const TargetTable t = parseTargetTable(kTable, "t.toml");
-    const Score s = parseScore("0 0.1 _\n0.1 0.2 k\n0.2 0.45 a\n0.45 0.55 k\n0.55 0.7 _\nf0 0.1 120\nf0 0.5 90\n", "s.txt");
+    const Score s =
+        parseScore("0 0.1 _\n0.1 0.2 k\n0.2 0.45 a\n0.45 0.55 k\n0.55 0.7 _\nf0 0.1 120\nf0 0.5 90\n", "s.txt");
     const Articulation normal = scoreToArticulation(s, t, {});
     ArticulationSettings fast;
     fast.rate = 2;
     const Articulation quick = scoreToArticulation(s, t, fast);
     EXPECT_DOUBLE_EQ(quick.end_s, 0.35);
     ASSERT_EQ(quick.segments.size(), normal.segments.size());
-    for (size_t i = 0; i < quick.segments.size(); ++i) EXPECT_NEAR(quick.segments[i].start_s, normal.segments[i].start_s / 2, 1e-12);
+    for (size_t i = 0; i < quick.segments.size(); ++i)
+        EXPECT_NEAR(quick.segments[i].start_s, normal.segments[i].start_s / 2, 1e-12);
     ASSERT_EQ(quick.lambda.time_s.size(), normal.lambda.time_s.size());
     for (size_t r = 0; r < quick.lambda.time_s.size(); ++r) {
         EXPECT_NEAR(quick.lambda.time_s[r], normal.lambda.time_s[r] / 2, 1e-12);
@@ -128,12 +128,12 @@ TEST(Articulation, VoicelessStopsAreAspiratedBeforeTheVoiceReturns) {
         const PiecewiseLinear p = PiecewiseLinear::at(a.glottis, time, &GlottalPoint::time_s);
         return p.mix(a.glottis[p.lo].*field, a.glottis[p.hi].*field);
     };
-    EXPECT_DOUBLE_EQ(at(0.15, &GlottalPoint::voicing), 0);       // the closure is voiceless
-    EXPECT_DOUBLE_EQ(at(0.215, &GlottalPoint::voicing), 0);      // aspiration: 30 ms after the release
+    EXPECT_DOUBLE_EQ(at(0.15, &GlottalPoint::voicing), 0);   // the closure is voiceless
+    EXPECT_DOUBLE_EQ(at(0.215, &GlottalPoint::voicing), 0);  // aspiration: 30 ms after the release
     EXPECT_DOUBLE_EQ(at(0.215, &GlottalPoint::aspiration), 1);
     EXPECT_DOUBLE_EQ(at(0.30, &GlottalPoint::voicing), 1);
     EXPECT_DOUBLE_EQ(at(0.30, &GlottalPoint::aspiration), 0);
-    EXPECT_DOUBLE_EQ(at(0.50, &GlottalPoint::voicing), 0);       // silence
+    EXPECT_DOUBLE_EQ(at(0.50, &GlottalPoint::voicing), 0);  // silence
 }
 
 TEST(Articulation, MissingTargetIsAnError) {

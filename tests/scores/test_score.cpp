@@ -21,8 +21,10 @@ int errorLine(const std::string& text) {
 }
 
 TEST(Score, ReadsSegmentsPitchAndAliases) {
-    const Score s = parseScore("# /kak/\n0 0.1 _\n0.1 0.18 k\n0.18 0.4 a   # vowel\n0.4 0.48 k\n0.48 0.6 _\n"
-                               "f0 0.1 120\nf0 0.5 100\n", "s.score");
+    const Score s = parseScore(
+        "# /kak/\n0 0.1 _\n0.1 0.18 k\n0.18 0.4 a   # vowel\n0.4 0.48 k\n0.48 0.6 _\n"
+        "f0 0.1 120\nf0 0.5 100\n",
+        "s.score");
     ASSERT_EQ(s.segments.size(), 5u);
     EXPECT_EQ(s.segments[2].phoneme, "a");
     EXPECT_EQ(s.segments[2].line, 4);
@@ -39,18 +41,18 @@ TEST(Score, ReadsSegmentsPitchAndAliases) {
 }
 
 TEST(Score, RejectsBadScoresAtTheRightLine) {
-    EXPECT_EQ(errorLine(""), 0);                                  // empty
+    EXPECT_EQ(errorLine(""), 0);  // empty
     EXPECT_EQ(errorLine("# only a comment\n"), 0);
-    EXPECT_EQ(errorLine("0 0.2 a\n0.1 0.3 i\n"), 2);              // overlap
-    EXPECT_EQ(errorLine("0 0.2 a\n0.25 0.3 i\n"), 2);             // gap
-    EXPECT_EQ(errorLine("0 0.2 a\n0.2 0.3 x\n"), 2);              // unknown phoneme
-    EXPECT_EQ(errorLine("-0.1 0.2 a\n"), 1);                      // negative time
-    EXPECT_EQ(errorLine("0 0.2 a\n0.2 0.2 i\n"), 2);              // empty segment
-    EXPECT_EQ(errorLine("0 abc a\n"), 1);                         // non-numeric
-    EXPECT_EQ(errorLine("0 0.2\n"), 1);                           // missing field
-    EXPECT_EQ(errorLine("0 0.2 a\nf0 0.1 5\n"), 2);               // F0 out of range
-    EXPECT_EQ(errorLine("0 0.2 a\nf0 0.1 100\nf0 0.05 110\n"), 3); // pitch time decreasing
-    EXPECT_EQ(errorLine(std::string("0 0.2 a\n\x01\0\x02", 11)), 1); // binary garbage
+    EXPECT_EQ(errorLine("0 0.2 a\n0.1 0.3 i\n"), 2);                  // overlap
+    EXPECT_EQ(errorLine("0 0.2 a\n0.25 0.3 i\n"), 2);                 // gap
+    EXPECT_EQ(errorLine("0 0.2 a\n0.2 0.3 x\n"), 2);                  // unknown phoneme
+    EXPECT_EQ(errorLine("-0.1 0.2 a\n"), 1);                          // negative time
+    EXPECT_EQ(errorLine("0 0.2 a\n0.2 0.2 i\n"), 2);                  // empty segment
+    EXPECT_EQ(errorLine("0 abc a\n"), 1);                             // non-numeric
+    EXPECT_EQ(errorLine("0 0.2\n"), 1);                               // missing field
+    EXPECT_EQ(errorLine("0 0.2 a\nf0 0.1 5\n"), 2);                   // F0 out of range
+    EXPECT_EQ(errorLine("0 0.2 a\nf0 0.1 100\nf0 0.05 110\n"), 3);    // pitch time decreasing
+    EXPECT_EQ(errorLine(std::string("0 0.2 a\n\x01\0\x02", 11)), 1);  // binary garbage
 }
 
 const char* kTextGrid = R"(File type = "ooTextFile"
@@ -101,9 +103,7 @@ TEST(Score, TextGridWithoutIntervalTierIsAnError) {
     try {
         parseScore(only_points, "t.TextGrid");
         FAIL() << "accepted a TextGrid without an interval tier";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("no interval tier"), std::string::npos);
-    }
+    } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("no interval tier"), std::string::npos); }
     std::string bad_phone = kTextGrid;
     bad_phone.replace(bad_phone.find("\"i\""), 3, "\"zz\"");
     EXPECT_EQ(errorLine(bad_phone), 28);  // the line `text = "zz"`

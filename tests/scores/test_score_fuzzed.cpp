@@ -27,9 +27,7 @@ TEST(ScoreFuzzed, AHugeCountIsRefusedBeforeAnyCast) {
     try {
         parseScore(t, "s.TextGrid");
         FAIL() << "accepted a count of 2.2e93";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.line(), 7);
-    }
+    } catch (const InputError& e) { EXPECT_EQ(e.line(), 7); }
 }
 
 }  // namespace

@@ -15,12 +15,15 @@ namespace {
 
 // Two interval tiers, words then phones; labels that are no phoneme glossa knows.
 const char* kTwoTiers =
-    "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = 0.6\ntiers? <exists>\nsize = 2\nitem []:\n"
+    "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = 0.6\ntiers? <exists>\nsize = 2\nitem "
+    "[]:\n"
     "    item [1]:\n        class = \"IntervalTier\"\n        name = \"words\"\n        xmin = 0\n        xmax = 0.6\n"
-    "        intervals: size = 2\n        intervals [1]:\n            xmin = 0\n            xmax = 0.3\n            text = \"say \"\"kak\"\"\"\n"
+    "        intervals: size = 2\n        intervals [1]:\n            xmin = 0\n            xmax = 0.3\n            "
+    "text = \"say \"\"kak\"\"\"\n"
     "        intervals [2]:\n            xmin = 0.3\n            xmax = 0.6\n            text = \"\"\n"
     "    item [2]:\n        class = \"IntervalTier\"\n        name = \"phones\"\n        xmin = 0\n        xmax = 0.6\n"
-    "        intervals: size = 3\n        intervals [1]:\n            xmin = 0\n            xmax = 0.2\n            text = \"kʰ\"\n"
+    "        intervals: size = 3\n        intervals [1]:\n            xmin = 0\n            xmax = 0.2\n            "
+    "text = \"kʰ\"\n"
     "        intervals [2]:\n            xmin = 0.2\n            xmax = 0.4\n            text = \"a\"\n"
     "        intervals [3]:\n            xmin = 0.4\n            xmax = 0.6\n            text = \"k\"\n";
 
@@ -65,8 +68,8 @@ int errorLine(const std::string& text, const std::string& tier = "") {
 }
 
 TEST(TextGrid, MalformedTextGridsAreFileLineErrors) {
-    EXPECT_EQ(errorLine("0 0.1 a\n"), 1);                 // not a TextGrid
-    EXPECT_EQ(errorLine(kTwoTiers, "syllables"), 0);      // no such tier
+    EXPECT_EQ(errorLine("0 0.1 a\n"), 1);             // not a TextGrid
+    EXPECT_EQ(errorLine(kTwoTiers, "syllables"), 0);  // no such tier
     std::string bad = kTwoTiers;
     bad.replace(bad.find("xmax = 0.4"), 10, "xmax = 0.1");  // interval 2 of phones ends before it starts
     EXPECT_EQ(errorLine(bad, "phones"), 36);
@@ -77,9 +80,7 @@ TEST(TextGrid, MalformedTextGridsAreFileLineErrors) {
     try {
         readIntervalTier(::testing::TempDir() + "nowhere.TextGrid");
         ADD_FAILURE() << "a missing file must throw";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.line(), 0);
-    }
+    } catch (const InputError& e) { EXPECT_EQ(e.line(), 0); }
 }
 
 }  // namespace

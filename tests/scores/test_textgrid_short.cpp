@@ -44,9 +44,7 @@ Object class = "TextGrid"
 int errorLine(const std::string& text) {
     try {
         parseScore(text, "s.TextGrid");
-    } catch (const InputError& e) {
-        return e.line();
-    }
+    } catch (const InputError& e) { return e.line(); }
     return -1;
 }
 
@@ -73,12 +71,12 @@ TEST(TextGridShort, ReadsLikeTheLongFormat) {
 
 TEST(TextGridShort, RejectsDamageAtTheRightLine) {
     const std::string t = kShort;
-    EXPECT_EQ(errorLine(t.substr(0, t.find("0.2\n0.3"))), 18);               // ends before interval 3
-    EXPECT_EQ(errorLine(replaced(t, "0.1\n0.2\n", "0.1\nzz\n")), 17);        // not a number
-    EXPECT_EQ(errorLine(replaced(t, "0.3\n3\n", "0.3\n3e9\n")), 12);         // a count beyond the file
-    EXPECT_EQ(errorLine(replaced(t, "\"IntervalTier\"", "\"Tier\"")), 8);    // unknown class
-    EXPECT_EQ(errorLine(t.substr(0, t.find("\"phones\"") + 7)), 9);            // ends inside a string
-    EXPECT_EQ(errorLine(replaced(t, "0.15\n", "0.45\n")), 28);               // pitch after the end
+    EXPECT_EQ(errorLine(t.substr(0, t.find("0.2\n0.3"))), 18);             // ends before interval 3
+    EXPECT_EQ(errorLine(replaced(t, "0.1\n0.2\n", "0.1\nzz\n")), 17);      // not a number
+    EXPECT_EQ(errorLine(replaced(t, "0.3\n3\n", "0.3\n3e9\n")), 12);       // a count beyond the file
+    EXPECT_EQ(errorLine(replaced(t, "\"IntervalTier\"", "\"Tier\"")), 8);  // unknown class
+    EXPECT_EQ(errorLine(t.substr(0, t.find("\"phones\"") + 7)), 9);        // ends inside a string
+    EXPECT_EQ(errorLine(replaced(t, "0.15\n", "0.45\n")), 28);             // pitch after the end
 }
 
 TEST(TextGridLong, RefusesFewerItemsThanAnnounced) {

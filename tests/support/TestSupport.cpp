@@ -25,7 +25,9 @@ std::string tempPath(const std::string& name) {
     return dir + "/" + name;
 }
 
-bool praatAvailable() { return std::system("command -v praat_nogui >/dev/null 2>&1 || command -v praat >/dev/null 2>&1") == 0; }
+bool praatAvailable() {
+    return std::system("command -v praat_nogui >/dev/null 2>&1 || command -v praat >/dev/null 2>&1") == 0;
+}
 
 acoustics::AreaFunction twoTube(double a1, double l1, double a2, double l2, double dz) {
     acoustics::AreaFunction af;
@@ -55,13 +57,19 @@ double spectralPeak(const acoustics::Waveform& w, double lo, double hi, double s
     double best = lo, best_mag = -1;
     for (double f = lo; f <= hi; f += step) {
         const double m = dftMagnitude(w, f);
-        if (m > best_mag) { best_mag = m; best = f; }
+        if (m > best_mag) {
+            best_mag = m;
+            best = f;
+        }
     }
     double a = best - step, b = best + step;  // golden-section refinement
     const double g = (std::sqrt(5.0) - 1) / 2;
     for (int it = 0; it < 30; ++it) {
         const double c = b - g * (b - a), d = a + g * (b - a);
-        if (dftMagnitude(w, c) > dftMagnitude(w, d)) b = d; else a = c;
+        if (dftMagnitude(w, c) > dftMagnitude(w, d))
+            b = d;
+        else
+            a = c;
     }
     return 0.5 * (a + b);
 }

@@ -10,8 +10,8 @@
 
 namespace glossa::test {
 
-std::string sharedDir();        // ../shared beside the repository (GLOSSA_SHARED_DIR)
-std::string glossaProgram();    // path of the built `glossa` program
+std::string sharedDir();                        // ../shared beside the repository (GLOSSA_SHARED_DIR)
+std::string glossaProgram();                    // path of the built `glossa` program
 std::string tempPath(const std::string& name);  // a fresh path in a per-test temporary folder
 bool praatAvailable();
 

@@ -11,7 +11,9 @@
 
 namespace glossa::test {
 
-std::string exampleScore(const std::string& name) { return std::string(GLOSSA_SOURCE_DIR) + "/scores/examples/" + name + ".score"; }
+std::string exampleScore(const std::string& name) {
+    return std::string(GLOSSA_SOURCE_DIR) + "/scores/examples/" + name + ".score";
+}
 
 const biomech::TongueModel& shippedModel() {
     static const biomech::TongueModel m = biomech::readTongueModel(biomech::defaultTongueModelPath());
@@ -53,10 +55,18 @@ StopAnalysis analyseStop(const acoustics::Waveform& w, const scores::Segment& se
     double run_start = -1, best_end = -1;
     for (double t = seg.start_s; t + win <= seg.end_s + 1e-9; t += win) {
         const double l = levelDb(w, t, t + win);
-        if (l > vowel_db - 25) { run_start = -1; run.clear(); continue; }
+        if (l > vowel_db - 25) {
+            run_start = -1;
+            run.clear();
+            continue;
+        }
         if (run_start < 0) run_start = t;
         run.push_back(l);
-        if (t + win - run_start > r.closure_s) { r.closure_s = t + win - run_start; best_end = t + win; best = run; }
+        if (t + win - run_start > r.closure_s) {
+            r.closure_s = t + win - run_start;
+            best_end = t + win;
+            best = run;
+        }
     }
     if (best_end < 0) return r;
     std::nth_element(best.begin(), best.begin() + best.size() / 2, best.end());
@@ -72,9 +82,14 @@ double periodicity(const acoustics::Waveform& w, double t0, double t1) {
     const long a = std::lround(t0 * w.sample_rate_hz), b = std::lround(t1 * w.sample_rate_hz);
     const std::vector<double> x(w.samples.begin() + a, w.samples.begin() + b);
     double best = 0;
-    for (long lag = std::lround(w.sample_rate_hz / 400); lag < std::min<long>(std::lround(w.sample_rate_hz / 60), x.size() / 2); ++lag) {
+    for (long lag = std::lround(w.sample_rate_hz / 400);
+         lag < std::min<long>(std::lround(w.sample_rate_hz / 60), x.size() / 2); ++lag) {
         double xy = 0, xx = 0, yy = 0;
-        for (size_t i = 0; i + lag < x.size(); ++i) { xy += x[i] * x[i + lag]; xx += x[i] * x[i]; yy += x[i + lag] * x[i + lag]; }
+        for (size_t i = 0; i + lag < x.size(); ++i) {
+            xy += x[i] * x[i + lag];
+            xx += x[i] * x[i];
+            yy += x[i + lag] * x[i + lag];
+        }
         if (xx > 0 && yy > 0) best = std::max(best, xy / std::sqrt(xx * yy));
     }
     return best;
@@ -122,7 +137,11 @@ std::vector<double> lowPass(std::vector<double> x, double corner_hz, double rate
         double x1 = y.front(), x2 = y.front(), y1 = y.front(), y2 = y.front();
         for (double& s : y) {
             const double out = b0 * s + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
-            x2 = x1; x1 = s; y2 = y1; y1 = out; s = out;
+            x2 = x1;
+            x1 = s;
+            y2 = y1;
+            y1 = out;
+            s = out;
         }
     };
     pass(x);
@@ -137,12 +156,17 @@ std::vector<double> lowPass(std::vector<double> x, double corner_hz, double rate
 std::vector<Movement> dorsumMovements(const synth::Speech& sp, const biomech::TongueSurface& surface) {
     const int td = surface.landmarks[2];
     std::vector<double> t, x, y;
-    for (const auto& f : sp.frames) { t.push_back(f.time_s); x.push_back(f.x[td].x()); y.push_back(f.x[td].y()); }
+    for (const auto& f : sp.frames) {
+        t.push_back(f.time_s);
+        x.push_back(f.x[td].x());
+        y.push_back(f.x[td].y());
+    }
     const double rate = 1 / (t[1] - t[0]);
     x = lowPass(x, 20, rate);
     y = lowPass(y, 20, rate);
     std::vector<double> speed(t.size(), 0.0);
-    for (size_t i = 1; i + 1 < t.size(); ++i) speed[i] = std::hypot(x[i + 1] - x[i - 1], y[i + 1] - y[i - 1]) / (t[i + 1] - t[i - 1]) * 100;
+    for (size_t i = 1; i + 1 < t.size(); ++i)
+        speed[i] = std::hypot(x[i + 1] - x[i - 1], y[i + 1] - y[i - 1]) / (t[i + 1] - t[i - 1]) * 100;
     std::vector<double> sw(sp.articulation.switch_s.begin() + 1, sp.articulation.switch_s.end());  // the first is rest
     sw.push_back(sp.articulation.end_s);
     std::vector<Movement> moves;
@@ -151,7 +175,8 @@ std::vector<Movement> dorsumMovements(const synth::Speech& sp, const biomech::To
         for (size_t i = 0; i < t.size(); ++i)
             if (t[i] >= m.start_s && t[i] < m.end_s) m.peak_cm_s = std::max(m.peak_cm_s, speed[i]);
         for (size_t i = 1; i + 1 < t.size(); ++i)
-            if (t[i] >= m.start_s && t[i] < m.end_s && speed[i] > speed[i - 1] && speed[i] >= speed[i + 1] && speed[i] > 0.2 * m.peak_cm_s)
+            if (t[i] >= m.start_s && t[i] < m.end_s && speed[i] > speed[i - 1] && speed[i] >= speed[i + 1] &&
+                speed[i] > 0.2 * m.peak_cm_s)
                 ++m.peaks;
         moves.push_back(m);
     }

@@ -30,7 +30,8 @@ VowelFitSettings twoMuscles(int evaluations, double effort) {
 TEST(VowelFit, RecoversTheFormantsOfAPostureTheModelMade) {
     scores::PhonemeTarget made;
     made.lambda_offset_m = {{"HG", -0.020}};
-    const VowelFit reference = fitVowel({500, 1500, 2500}, made, model(), twoMuscles(1, 0));  // one evaluation: the posture itself
+    const VowelFit reference =
+        fitVowel({500, 1500, 2500}, made, model(), twoMuscles(1, 0));  // one evaluation: the posture itself
     ASSERT_EQ(reference.evaluations, 1);
     ASSERT_GE(reference.formants.size(), 3u);
     const std::array<double, 3> target{reference.formants[0].frequency_hz, reference.formants[1].frequency_hz,

@@ -44,7 +44,8 @@ TEST(TongueModes, RestModesHaveTheRayleighRatios) {
     ASSERT_GT(modes.size(), 10u);
     for (const auto& md : modes) {
         const double w = 2 * M_PI * md.frequency_hz;
-        EXPECT_NEAR(md.damping_ratio, a / (2 * w) + b * w / 2, 1e-6 * (1 + md.damping_ratio)) << md.frequency_hz << " Hz";
+        EXPECT_NEAR(md.damping_ratio, a / (2 * w) + b * w / 2, 1e-6 * (1 + md.damping_ratio))
+            << md.frequency_hz << " Hz";
     }
     // With √(αβ) ≈ 1.1 every mode is over-damped (real eigenvalues); with a tenth of β the
     // state-space eigenvalues of the under-damped ones carry the same ratios.
@@ -91,8 +92,9 @@ TEST(VelarClosure, PlannedKClosesTheTractOnTheVelum) {
     const synth::VocalTract tract(model());
     const Held k = hold(model(), table().at("k").lambda_offset_m);
     const synth::VelarClosure c = synth::velarClosure(model(), tract, k.frame);
-    std::printf("/k/ held: velar area %.5f cm2 at (%.1f, %.1f) mm, contact %.2f N, penetration %.3f mm\n", c.velar_area_m2 * 1e4,
-                c.place_x_m * 1e3, c.place_y_m * 1e3, c.contact_force_n, k.frame.penetration_m * 1e3);
+    std::printf("/k/ held: velar area %.5f cm2 at (%.1f, %.1f) mm, contact %.2f N, penetration %.3f mm\n",
+                c.velar_area_m2 * 1e4, c.place_x_m * 1e3, c.place_y_m * 1e3, c.contact_force_n,
+                k.frame.penetration_m * 1e3);
     EXPECT_TRUE(c.occluded);
     EXPECT_GE(c.contact_force_n, 0.5);
     EXPECT_LE(c.contact_force_n, 5.0);

@@ -60,7 +60,7 @@ TEST(RateStudyPraat, FastSpeechReducesTheVowelsWithTheSameTargets) {
     EXPECT_LT(i3.praat[1], i1.praat[1]) << "/i/ F2 " << i1.praat[1] << " -> " << i3.praat[1] << " Hz";
     EXPECT_GT(i3.exact[0], i1.exact[0]);
     EXPECT_LT(i3.exact[1], i1.exact[1]);
-    std::printf("/a/ Praat %.0f/%.0f -> %.0f/%.0f Hz, /i/ %.0f/%.0f -> %.0f/%.0f Hz, periodicity %.2f %.2f\n", a1.praat[0],
-                a1.praat[1], a3.praat[0], a3.praat[1], i1.praat[0], i1.praat[1], i3.praat[0], i3.praat[1], a3.periodicity,
-                i3.periodicity);
+    std::printf("/a/ Praat %.0f/%.0f -> %.0f/%.0f Hz, /i/ %.0f/%.0f -> %.0f/%.0f Hz, periodicity %.2f %.2f\n",
+                a1.praat[0], a1.praat[1], a3.praat[0], a3.praat[1], i1.praat[0], i1.praat[1], i3.praat[0], i3.praat[1],
+                a3.periodicity, i3.periodicity);
 }

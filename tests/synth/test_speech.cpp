@@ -34,27 +34,40 @@ TEST_P(KvkExample, ClosuresBurstsFormantsAndSpeeds) {
     for (double s : sp.sound.samples) ASSERT_TRUE(std::isfinite(s));
     // 2. Each /k/: a closure of ≥ 30 ms ≥ 25 dB below the vowel, then a burst.
     const scores::Segment& v = segmentOf(sp, vowel);
-    const double vowel_db = levelDb(sp.sound, v.start_s + 0.25 * (v.end_s - v.start_s), v.end_s - 0.25 * (v.end_s - v.start_s));
+    const double vowel_db =
+        levelDb(sp.sound, v.start_s + 0.25 * (v.end_s - v.start_s), v.end_s - 0.25 * (v.end_s - v.start_s));
     int stops = 0;
     for (const auto& seg : sp.articulation.segments) {
         if (seg.phoneme != "k") continue;
         ++stops;
         const StopAnalysis st = analyseStop(sp.sound, seg, vowel_db);
-        std::printf("%s /k/ at %.3f s: closure %.0f ms, burst %s\n", name.c_str(), seg.start_s, 1e3 * st.closure_s, st.burst ? "yes" : "no");
+        std::printf("%s /k/ at %.3f s: closure %.0f ms, burst %s\n", name.c_str(), seg.start_s, 1e3 * st.closure_s,
+                    st.burst ? "yes" : "no");
         EXPECT_GE(st.closure_s, 0.030) << name << " /k/ at " << seg.start_s << " s";
         EXPECT_TRUE(st.burst) << name << " /k/ at " << seg.start_s << " s: no burst after the closure";
     }
     EXPECT_EQ(stops, 2);
     // 3. The vowel's exact formants (medians over its middle half) in its region.
     const auto F = medianFormants(sp, v);
-    if (name == "kak") { EXPECT_GE(F[0], 550); EXPECT_GE(F[1], 1000); EXPECT_LE(F[1], 1700); }
-    if (name == "kik") { EXPECT_LE(F[0], 400); EXPECT_GE(F[1], 1800); }
-    if (name == "kuk") { EXPECT_LE(F[0], 420); EXPECT_LE(F[1], 1100); }
+    if (name == "kak") {
+        EXPECT_GE(F[0], 550);
+        EXPECT_GE(F[1], 1000);
+        EXPECT_LE(F[1], 1700);
+    }
+    if (name == "kik") {
+        EXPECT_LE(F[0], 400);
+        EXPECT_GE(F[1], 1800);
+    }
+    if (name == "kuk") {
+        EXPECT_LE(F[0], 420);
+        EXPECT_LE(F[1], 1100);
+    }
     // 4. Dorsum (TD) speeds between targets in the human range; the releases single-peaked.
     const auto moves = dorsumMovements(sp, r.surface);
     ASSERT_EQ(moves.size(), 4u);
     for (const auto& m : moves) {
-        std::printf("%s dorsum %.3f–%.3f s: peak %.1f cm/s, %d peak(s)\n", name.c_str(), m.start_s, m.end_s, m.peak_cm_s, m.peaks);
+        std::printf("%s dorsum %.3f–%.3f s: peak %.1f cm/s, %d peak(s)\n", name.c_str(), m.start_s, m.end_s,
+                    m.peak_cm_s, m.peaks);
         EXPECT_GE(m.peak_cm_s, 5) << name << " movement from " << m.start_s << " s";
         EXPECT_LE(m.peak_cm_s, 50) << name << " movement from " << m.start_s << " s";
     }
@@ -85,10 +98,12 @@ TEST(VoicedStop, ClosureCarriesAVoiceBarThatFades) {
         }
     ASSERT_GT(c1 - c0, 0.15) << "the /g/ should close the tract for over 150 ms";
     const scores::Segment& v = segmentOf(sp, "a");
-    const double vowel_db = levelDb(sp.sound, v.start_s + 0.25 * (v.end_s - v.start_s), v.end_s - 0.25 * (v.end_s - v.start_s));
+    const double vowel_db =
+        levelDb(sp.sound, v.start_s + 0.25 * (v.end_s - v.start_s), v.end_s - 0.25 * (v.end_s - v.start_s));
     const double onset_db = levelDb(sp.sound, c0 + 0.005, c0 + 0.035) - vowel_db;
     const double late_db = levelDb(sp.sound, c1 - 0.025, c1 - 0.005) - vowel_db;
-    std::printf("/aga/: closure %.0f ms, voice bar %.1f dB re the vowel at its onset, %.1f dB at its end\n", 1e3 * (c1 - c0), onset_db, late_db);
+    std::printf("/aga/: closure %.0f ms, voice bar %.1f dB re the vowel at its onset, %.1f dB at its end\n",
+                1e3 * (c1 - c0), onset_db, late_db);
     EXPECT_GT(onset_db, -30);
     EXPECT_LT(onset_db, -8);
     EXPECT_GE(periodicity(sp.sound, c0 + 0.005, c0 + 0.035), 0.45);

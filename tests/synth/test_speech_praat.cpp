@@ -31,13 +31,25 @@ TEST_P(KvkPraat, VowelQualityAndExactFormantsAgreeWithPraat) {
     const auto P = praatMedians(wav, t0, t1);
     const auto E = medianFormants(r.speech, v);
     ASSERT_TRUE(std::isfinite(P[0]) && std::isfinite(P[1]) && std::isfinite(P[2])) << "Praat found no formants";
-    if (name == "kak") { EXPECT_GE(P[0], 550); EXPECT_GE(P[1], 1000); EXPECT_LE(P[1], 1700); }
-    if (name == "kik") { EXPECT_LE(P[0], 400); EXPECT_GE(P[1], 1800); }
-    if (name == "kuk") { EXPECT_LE(P[0], 420); EXPECT_LE(P[1], 1100); }
+    if (name == "kak") {
+        EXPECT_GE(P[0], 550);
+        EXPECT_GE(P[1], 1000);
+        EXPECT_LE(P[1], 1700);
+    }
+    if (name == "kik") {
+        EXPECT_LE(P[0], 400);
+        EXPECT_GE(P[1], 1800);
+    }
+    if (name == "kuk") {
+        EXPECT_LE(P[0], 420);
+        EXPECT_LE(P[1], 1100);
+    }
     for (int f = 0; f < 3; ++f)
-        EXPECT_LE(std::abs(E[f] - P[f]), std::max(0.05 * P[f], 25.0)) << name << " F" << f + 1 << ": exact " << E[f] << ", Praat " << P[f];
+        EXPECT_LE(std::abs(E[f] - P[f]), std::max(0.05 * P[f], 25.0))
+            << name << " F" << f + 1 << ": exact " << E[f] << ", Praat " << P[f];
     RecordProperty("F1_F2_F3_praat", std::to_string(P[0]) + " " + std::to_string(P[1]) + " " + std::to_string(P[2]));
-    std::printf("%s: exact %.0f/%.0f/%.0f Hz, Praat %.0f/%.0f/%.0f Hz\n", name.c_str(), E[0], E[1], E[2], P[0], P[1], P[2]);
+    std::printf("%s: exact %.0f/%.0f/%.0f Hz, Praat %.0f/%.0f/%.0f Hz\n", name.c_str(), E[0], E[1], E[2], P[0], P[1],
+                P[2]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, KvkPraat, ::testing::Values("kak", "kik", "kuk"));

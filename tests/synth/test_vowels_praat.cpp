@@ -67,20 +67,27 @@ TEST(FrenchVowels, SustainedVowelsMatchTheFrenchTargetsAndTheVowelSpace) {
         for (int f = 0; f < 3; ++f)
             EXPECT_LE(std::abs(P[v][f] / T[f] - 1), tol[f])
                 << "/" << v << "/ F" << f + 1 << ": Praat " << P[v][f] << " Hz, target " << T[f] << " Hz";
-        RecordProperty("praat_" + v, std::to_string(P[v][0]) + " " + std::to_string(P[v][1]) + " " + std::to_string(P[v][2]));
-        std::printf("/%s/ Praat %.0f/%.0f/%.0f Hz, target %.0f/%.0f/%.0f\n", v.c_str(), P[v][0], P[v][1], P[v][2], T[0], T[1], T[2]);
+        RecordProperty("praat_" + v,
+                       std::to_string(P[v][0]) + " " + std::to_string(P[v][1]) + " " + std::to_string(P[v][2]));
+        std::printf("/%s/ Praat %.0f/%.0f/%.0f Hz, target %.0f/%.0f/%.0f\n", v.c_str(), P[v][0], P[v][1], P[v][2], T[0],
+                    T[1], T[2]);
     }
     const Formants seed_i{321, 2095, 2988};  // the seed paper's /i/ (formants.md)
-    for (int f = 0; f < 3; ++f) EXPECT_LE(std::abs(P["i"][f] / seed_i[f] - 1), 0.08) << "/i/ F" << f + 1 << " vs the seed";
+    for (int f = 0; f < 3; ++f)
+        EXPECT_LE(std::abs(P["i"][f] / seed_i[f] - 1), 0.08) << "/i/ F" << f + 1 << " vs the seed";
     // F1 grows with openness: i, y, u < e, ø, o < ɛ, œ, ɔ < a.
     const std::vector<std::vector<std::string>> open{{"i", "y", "u"}, {"e", "2", "o"}, {"E", "9", "O"}, {"a"}};
     for (size_t g = 0; g + 1 < open.size(); ++g)
         for (const auto& lo : open[g])
             for (const auto& hi : open[g + 1]) EXPECT_LT(P[lo][0], P[hi][0]) << "F1 /" << lo << "/ < /" << hi << "/";
     // F2 falls from front to back and with rounding.
-    auto f2_above = [&](const std::string& a, const std::string& b) { EXPECT_GT(P[a][1], P[b][1]) << "F2 /" << a << "/ > /" << b << "/"; };
-    f2_above("i", "e"); f2_above("e", "E");
-    f2_above("y", "2"); f2_above("2", "9");
+    auto f2_above = [&](const std::string& a, const std::string& b) {
+        EXPECT_GT(P[a][1], P[b][1]) << "F2 /" << a << "/ > /" << b << "/";
+    };
+    f2_above("i", "e");
+    f2_above("e", "E");
+    f2_above("y", "2");
+    f2_above("2", "9");
     f2_above("i", "y");
     for (const char* front : {"i", "e", "E", "y", "2", "9"})
         for (const char* back : {"u", "o", "O"}) f2_above(front, back);

@@ -27,8 +27,8 @@ struct AreaFunction {
 void resampleUniform(const AreaFunction& af, int n, double* out_area_m2);
 
 struct AreaFunctionSequence {
-    std::vector<double> time_s;         // strictly increasing
-    std::vector<AreaFunction> frames;   // same size as time_s
+    std::vector<double> time_s;        // strictly increasing
+    std::vector<AreaFunction> frames;  // same size as time_s
 
     bool empty() const { return frames.empty(); }
     double startTime_s() const { return time_s.front(); }

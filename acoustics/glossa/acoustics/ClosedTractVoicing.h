@@ -25,17 +25,19 @@ namespace glossa::acoustics {
 
 struct ClosedTractSettings {
     bool enabled = true;
-    double lung_pressure_pa = 800;        // 8 cmH₂O, conversational speech (Stevens 1998)
-    double threshold_pa = 300;            // phonation threshold pressure, ≈ 3 cmH₂O (Titze 1988)
+    double lung_pressure_pa = 800;  // 8 cmH₂O, conversational speech (Stevens 1998)
+    double threshold_pa = 300;      // phonation threshold pressure, ≈ 3 cmH₂O (Titze 1988)
     // Compliance of the closed tract, walls and air (an assumption of the order Rothenberg and
     // Westbury estimate for passive walls, ≈ 1e-3 cm⁵/dyn): with ≈ 1e-4 m³/s of mean glottal flow
     // the cavity reaches lung pressure in ≈ 80 ms.
     double compliance_m3_pa = 1e-8;
-    double vent_time_s = 0.002;           // the cavity empties this fast once open
+    double vent_time_s = 0.002;  // the cavity empties this fast once open
     void validate() const {
-        if (!(lung_pressure_pa > 0 && compliance_m3_pa > 0 && vent_time_s > 0 && threshold_pa >= 0 && threshold_pa < lung_pressure_pa))
-            throw std::invalid_argument("closed-tract voicing: lung pressure, compliance and vent time must be > 0, "
-                                        "the threshold within [0, lung pressure)");
+        if (!(lung_pressure_pa > 0 && compliance_m3_pa > 0 && vent_time_s > 0 && threshold_pa >= 0 &&
+              threshold_pa < lung_pressure_pa))
+            throw std::invalid_argument(
+                "closed-tract voicing: lung pressure, compliance and vent time must be > 0, "
+                "the threshold within [0, lung pressure)");
     }
 };
 
@@ -43,7 +45,10 @@ class ClosedTractVoicing {
 public:
     ClosedTractVoicing(const ClosedTractSettings& s, double wall_corner_hz) : s_(s), corner_hz_(wall_corner_hz) {}
 
-    void reset() { ps_ = 0; wall_flow_ = 0; }  // (the filter coefficient is kept)
+    void reset() {
+        ps_ = 0;
+        wall_flow_ = 0;
+    }  // (the filter coefficient is kept)
     double cavityPressure_pa() const { return ps_; }
     // The factor on the glottal flow: 1 with the tract open, 0 once the transglottal pressure is
     // below the phonation threshold.
@@ -61,7 +66,10 @@ public:
         if (ps_ > 0) ps_ *= std::exp(-T * open_fraction / s_.vent_time_s);
         ps_ = std::clamp(ps_, 0.0, s_.lung_pressure_pa);
         if (ps_ < 1e-9) ps_ = 0;
-        if (T != T_) { T_ = T; a_ = 1 - std::exp(-2 * std::numbers::pi * corner_hz_ * T); }
+        if (T != T_) {
+            T_ = T;
+            a_ = 1 - std::exp(-2 * std::numbers::pi * corner_hz_ * T);
+        }
         wall_flow_ += a_ * (fill_m3_s - wall_flow_);
         if (fill_m3_s == 0 && std::abs(wall_flow_) < 1e-15) wall_flow_ = 0;
         return wall_flow_;

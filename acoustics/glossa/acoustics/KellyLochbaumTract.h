@@ -42,9 +42,9 @@ public:
     void tick(const double* glottal_flow, double* lip_flow, int count);
 
 private:
-    struct Coefficients {  // everything that depends on the shape; ramped as one block
-        std::vector<double> admittance;    // Y_k = A_k/(ρc), per section
-        std::vector<double> attenuation;   // per traversal of one section (half a sample)
+    struct Coefficients {                             // everything that depends on the shape; ramped as one block
+        std::vector<double> admittance;               // Y_k = A_k/(ρc), per section
+        std::vector<double> attenuation;              // per traversal of one section (half a sample)
         std::vector<double> w_left, w_right, w_hist;  // adaptor weights per junction (1..n-1)
         std::vector<double> wall_g, wall_q;           // trapezoidal wall branch per junction
         double glottis_gain = 0;                      // Z₀(1+r_g)/2
@@ -60,10 +60,10 @@ private:
     double fs_ = 0;
     Coefficients cur_, target_, step_;
     int ramp_left_ = 0;
-    std::vector<double> f_, b_;        // right- and left-going pressure waves per section
-    std::vector<double> wall_state_;   // trapezoidal history J per junction
-    std::vector<double> source_;       // series pressure sources per junction, this sample
-    double lip_x1_ = 0, lip_y1_ = 0;   // reflection filter memory
+    std::vector<double> f_, b_;       // right- and left-going pressure waves per section
+    std::vector<double> wall_state_;  // trapezoidal history J per junction
+    std::vector<double> source_;      // series pressure sources per junction, this sample
+    double lip_x1_ = 0, lip_y1_ = 0;  // reflection filter memory
 };
 
 inline void KellyLochbaumTract::junction(int j) {
@@ -82,8 +82,8 @@ inline double KellyLochbaumTract::tick(double glottal_flow_m3_s) {
     if (ramp_left_ > 0) stepRamp();
     // Even junctions at the sample instant, odd ones half a sample later.
     for (int parity = 0; parity < 2; ++parity) {
-        if (parity == 0) f_[0] = cur_.glottis_gain * glottal_flow_m3_s +
-                                 ac_.glottal_reflection * b_[0] * cur_.attenuation[0];
+        if (parity == 0)
+            f_[0] = cur_.glottis_gain * glottal_flow_m3_s + ac_.glottal_reflection * b_[0] * cur_.attenuation[0];
         for (int j = 2 - parity; j < n_; j += 2) junction(j);
         if ((n_ & 1) == parity) {  // the lip junction has index n
             const double x = f_[n_ - 1] * cur_.attenuation[n_ - 1];

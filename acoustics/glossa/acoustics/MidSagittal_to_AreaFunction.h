@@ -27,7 +27,7 @@ struct Point2 {
 using Polyline = std::vector<Point2>;
 
 struct SagittalGridLine {
-    Point2 inner, outer;    // the line's ends, inner (tongue side) → outer (wall side)
+    Point2 inner, outer;         // the line's ends, inner (tongue side) → outer (wall side)
     double alpha = 1, beta = 1;  // A[cm²] = scale·α·w[cm]^β
 };
 
@@ -41,21 +41,21 @@ struct SagittalGrid {
 };
 
 struct MidSagittalOutline {
-    Polyline inner, outer;                 // each from the larynx up to the mouth
-    Point2 glottis_inner, glottis_outer;   // the glottis: the area function's first cut
+    Polyline inner, outer;                // each from the larynx up to the mouth
+    Point2 glottis_inner, glottis_outer;  // the glottis: the area function's first cut
 };
 
 // One grid line's cut, for figures and tests.
 struct SagittalCut {
-    int line = -1;             // grid line index; -1 for the glottis
-    Point2 inner, outer;       // where the contours cross it (equal when closed)
+    int line = -1;        // grid line index; -1 for the glottis
+    Point2 inner, outer;  // where the contours cross it (equal when closed)
     double width_m = 0, area_m2 = 0;
 };
 
 // The area function glottis → lips. Grid lines that do not cross both contours are left out
 // (below the glottis, beyond the incisors). Throws std::invalid_argument when fewer than two
 // lines cut the outline.
-AreaFunction midSagittalToAreaFunction(const SagittalGrid& grid, const MidSagittalOutline& outline,
-                                       const LipTube& lips, std::vector<SagittalCut>* cuts = nullptr);
+AreaFunction midSagittalToAreaFunction(const SagittalGrid& grid, const MidSagittalOutline& outline, const LipTube& lips,
+                                       std::vector<SagittalCut>* cuts = nullptr);
 
 }  // namespace glossa::acoustics

@@ -23,13 +23,20 @@ public:
     }
     uint64_t next() {
         const uint64_t result = rotl(s_[1] * 5, 7) * 9, t = s_[1] << 17;
-        s_[2] ^= s_[0]; s_[3] ^= s_[1]; s_[1] ^= s_[2]; s_[0] ^= s_[3];
-        s_[2] ^= t; s_[3] = rotl(s_[3], 45);
+        s_[2] ^= s_[0];
+        s_[3] ^= s_[1];
+        s_[1] ^= s_[2];
+        s_[0] ^= s_[3];
+        s_[2] ^= t;
+        s_[3] = rotl(s_[3], 45);
         return result;
     }
     double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
     double gaussian() {
-        if (have_spare_) { have_spare_ = false; return spare_; }
+        if (have_spare_) {
+            have_spare_ = false;
+            return spare_;
+        }
         const double u = 1.0 - uniform(), v = uniform();
         const double r = std::sqrt(-2 * std::log(u));
         spare_ = r * std::sin(2 * std::numbers::pi * v);

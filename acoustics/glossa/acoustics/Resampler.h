@@ -37,7 +37,6 @@ private:
 
 // Converts uniformly sampled `x` from fs_in to fs_out (any ratio). The output has
 // round(n·fs_out/fs_in) samples; sample i is at time i/fs_out.
-std::vector<double> resample(const std::vector<double>& x, double fs_in_hz, double fs_out_hz,
-                             int zero_crossings = 12);
+std::vector<double> resample(const std::vector<double>& x, double fs_in_hz, double fs_out_hz, int zero_crossings = 12);
 
 }  // namespace glossa::acoustics

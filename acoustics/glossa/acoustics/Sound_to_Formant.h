@@ -14,12 +14,12 @@
 namespace glossa::acoustics {
 
 struct FormantAnalysis {
-    double ceiling_hz = 5000;       // "maximum formant"
-    double step_s = 0.005;          // time step (0: window/4, as Praat)
-    double window_s = 0.025;        // Praat's window length (the Gaussian is twice as long)
-    double formants = 5;            // number of formants (may be x.5: order = ⌊2·formants⌋)
+    double ceiling_hz = 5000;  // "maximum formant"
+    double step_s = 0.005;     // time step (0: window/4, as Praat)
+    double window_s = 0.025;   // Praat's window length (the Gaussian is twice as long)
+    double formants = 5;       // number of formants (may be x.5: order = ⌊2·formants⌋)
     double preemphasis_hz = 50;
-    void validate() const;          // throws std::invalid_argument
+    void validate() const;  // throws std::invalid_argument
 };
 
 // Throws std::invalid_argument when the sound is empty or shorter than the LPC order needs.

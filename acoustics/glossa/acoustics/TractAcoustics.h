@@ -8,10 +8,10 @@
 namespace glossa::acoustics {
 
 struct TractAcoustics {
-    double sound_speed_m_s = 350.0;        // c, warm humid air (35 000 cm/s)
-    double air_density_kg_m3 = 1.14;       // ρ (1.14e-3 g/cm³)
-    double air_viscosity_pa_s = 1.86e-5;   // μ (1.86e-4 poise)
-    double heat_ratio = 1.4;               // η = cp/cv
+    double sound_speed_m_s = 350.0;       // c, warm humid air (35 000 cm/s)
+    double air_density_kg_m3 = 1.14;      // ρ (1.14e-3 g/cm³)
+    double air_viscosity_pa_s = 1.86e-5;  // μ (1.86e-4 poise)
+    double heat_ratio = 1.4;              // η = cp/cv
     // λ/cp: heat conduction over specific heat (5.5e-5 cal/(cm·s·°C) / 0.24 cal/(g·°C)), kg/(m·s)
     double conduction_over_cp_kg_m_s = 5.5e-5 / 0.24 * 0.1;
     // Yielding walls, per unit wall area (Maeda 1982): R_w = 1600 dyn·s/cm³, m_w = 1.5 g/cm².
@@ -20,7 +20,7 @@ struct TractAcoustics {
 
     bool viscous_thermal_losses = true;
     bool yielding_walls = true;
-    bool lip_radiation = true;   // false: ideal open end, pressure 0 at the lips
+    bool lip_radiation = true;  // false: ideal open end, pressure 0 at the lips
 
     // The waveguide's viscous/thermal attenuation is frequency-independent: it equals the
     // chain-matrix loss (R/2Z + G·Z/2 per metre) evaluated at this frequency.

@@ -60,7 +60,7 @@ private:
     struct ElementData {
         std::array<Point, 4> gauss;
         Point centre;
-        std::array<int, 64> slot;        // position of each 8×8 entry in the sparse values
+        std::array<int, 64> slot;             // position of each 8×8 entry in the sparse values
         std::array<double, 64> rest_tangent;  // the element's tangent at rest, unit stiffening
     };
     template <class Law>

@@ -7,10 +7,10 @@ namespace glossa::biomech {
 struct Material {
     enum class Law { yeoh, linear };
     Law law = Law::yeoh;
-    double c10_pa = 1037;          // Yeoh C10 (Buchaillard 2009)
-    double c20_pa = 486;           // Yeoh C20
-    double youngs_pa = 6900;       // linear option: E at rest (≈ 6·C10·… , README)
-    double poisson = 0.49;         // quasi-incompressible; sets the bulk modulus
+    double c10_pa = 1037;     // Yeoh C10 (Buchaillard 2009)
+    double c20_pa = 486;      // Yeoh C20
+    double youngs_pa = 6900;  // linear option: E at rest (≈ 6·C10·… , README)
+    double poisson = 0.49;    // quasi-incompressible; sets the bulk modulus
     double density_kg_m3 = 1040;
     // Rayleigh damping C = α·M + β·K₀(s) with Buchaillard et al. (2009)'s α = 40 s⁻¹ and β = 0.03 s;
     // K₀(s) is the rest tangent with the current activation stiffening (FemBody::restTangent),

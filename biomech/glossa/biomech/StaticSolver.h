@@ -16,7 +16,7 @@ struct NewtonSettings {
 struct NewtonResult {
     bool converged = false;
     int iterations = 0;
-    double correction = 0;    // last |Δx|∞, m
+    double correction = 0;  // last |Δx|∞, m
     int inverted_element = -1;
 };
 

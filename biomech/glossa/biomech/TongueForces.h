@@ -22,24 +22,24 @@
 namespace glossa::biomech {
 
 struct MuscleLaw {
-    double c_per_m = 112;            // 0.112 mm⁻¹ (Payan & Perrier 1997)
-    double onset_m = 0.0005;         // C¹ onset of the exponential over the first 0.5 mm of A
+    double c_per_m = 112;     // 0.112 mm⁻¹ (Payan & Perrier 1997)
+    double onset_m = 0.0005;  // C¹ onset of the exponential over the first 0.5 mm of A
     // Each fibre segment's length is √(|s|² + ε²) − ε: a fibre that pulls a node onto its own
     // insertion (HG and SL do in /a/) has no direction at zero length, and its force direction
     // flipped with µm displacements (Newton backtracked for every step of a held /a/). With ε
     // the force fades over the last ≈ ε; a 5-mm segment is ε²/2|s| = 0.025 mm shorter.
     double segment_smoothing_m = 0.0005;
-    double mu_s = 0.01;              // damping term of the activation, s
+    double mu_s = 0.01;  // damping term of the activation, s
     // ρ per muscle: F reaches the muscle's maximal force at A = saturation (25 mm: a command of
     // −15 mm then gives ≈ 28 % of it at rest length). An assumption, see docs/tongue-model.md.
     double saturation_m = 0.025;
-    bool saturate = true;            // F₀ ≤ the fibre's share of F_max, smoothly (tanh)
+    bool saturate = true;  // F₀ ≤ the fibre's share of F_max, smoothly (tanh)
     // Hill force–velocity while shortening, f_v = (1 − u/v_max)/(1 + u/(k·v_max)), with v_max in
     // rest lengths per second (≈ 10 L₀/s; Zajac 1989) and curvature k = 0.25 (Hill 1938).
     double shortening_speed_max_per_s = 10;
     double hill_k = 0.25;
     double eccentric_enhancement = 0.8;  // lengthening force rises to 1.8× (Katz 1939)
-    double max_stiffening = 16;      // 15 kPa → 250 kPa (tongue2d.md)
+    double max_stiffening = 16;          // 15 kPa → 250 kPa (tongue2d.md)
 };
 
 struct ForceSettings {
@@ -67,7 +67,7 @@ public:
     struct Report {
         double penetration_m = 0, contact_force_n = 0;
         std::vector<double> wall_contact_force_n;  // per model wall (the total is contact_force_n)
-        std::vector<double> muscle_force_n;  // summed fibre tension per muscle
+        std::vector<double> muscle_force_n;        // summed fibre tension per muscle
     };
     // Every (row, column) that add() may write (segment-local fibre terms, node blocks): merge
     // these into the solver's pattern, then bind it (add() writes straight into its values).
@@ -97,11 +97,11 @@ private:
         int muscle = 0;
         std::vector<Point> points;
         double rest_m = 0;
-        std::vector<int> dofs;                          // the fibre's distinct dofs
-        std::vector<std::vector<int>> point_local;      // per point: local index of each node's x dof
-        std::vector<std::vector<int>> segment_dofs;     // per segment: local dofs of its two points
-        std::vector<std::vector<Term>> segment_terms;   // per segment: its nodes' weights
-        std::vector<std::vector<int>> segment_slot;     // per segment: their pairs in the bound pattern
+        std::vector<int> dofs;                         // the fibre's distinct dofs
+        std::vector<std::vector<int>> point_local;     // per point: local index of each node's x dof
+        std::vector<std::vector<int>> segment_dofs;    // per segment: local dofs of its two points
+        std::vector<std::vector<Term>> segment_terms;  // per segment: its nodes' weights
+        std::vector<std::vector<int>> segment_slot;    // per segment: their pairs in the bound pattern
     };
     Eigen::Vector2d position(const Point& p, const Vector& x) const;
     double smoothedLength(const FiberData& fd, const Vector& x) const;
@@ -113,7 +113,7 @@ private:
     const TongueModel& model_;
     ForceSettings s_;
     std::vector<std::string> names_;
-    std::vector<double> longest_, rho_, fiber_max_n_;  // per muscle
+    std::vector<double> longest_, rho_, fiber_max_n_;    // per muscle
     double onset_shift_m_ = 0, onset_alpha_per_m2_ = 0;  // the force law's C¹ onset, from s_.muscle
     std::vector<FiberData> fibers_;
     std::vector<std::vector<int>> muscle_elements_;

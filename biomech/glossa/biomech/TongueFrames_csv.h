@@ -12,8 +12,7 @@
 
 namespace glossa::biomech {
 
-std::string motionCsv(const std::vector<TongueFrame>& frames, const TongueSurface& surf,
-                      const Mesh& mesh);
+std::string motionCsv(const std::vector<TongueFrame>& frames, const TongueSurface& surf, const Mesh& mesh);
 std::string contoursCsv(const std::vector<TongueFrame>& frames, const TongueSurface& surf);
 std::string forcesCsv(const std::vector<TongueFrame>& frames, const TongueModel& model);
 // Each muscle's peak force over the frames against its maximum, one line per muscle.

@@ -32,8 +32,8 @@ struct Fiber {
 
 struct Muscle {
     std::string name;
-    double max_force_n = 0;        // the 3D model's maximal force (gipsa-tongue3d README)
-    std::vector<int> elements;     // the region that stiffens when the muscle is active
+    double max_force_n = 0;     // the 3D model's maximal force (gipsa-tongue3d README)
+    std::vector<int> elements;  // the region that stiffens when the muscle is active
     std::vector<Fiber> fibers;
 };
 
@@ -48,11 +48,11 @@ struct TongueModel {
     std::vector<int> fixed_nodes;  // attached to the mandible (jaw fixed)
     std::vector<int> hyoid_nodes;  // attached to the hyoid bone (on springs)
     std::vector<Muscle> muscles;
-    std::vector<Wall> walls;               // contact surfaces; the tract lies on their left
-    double hyoid_stiffness_n_m = 400;      // per hyoid node
+    std::vector<Wall> walls;                           // contact surfaces; the tract lies on their left
+    double hyoid_stiffness_n_m = 400;                  // per hyoid node
     std::map<std::string, Eigen::Vector2d> landmarks;  // fixed anatomical points (incisor tip, glottis)
-    std::vector<Wall> outlines;            // vocal-tract outlines that are not contact surfaces
-    SpeakerAnatomy anatomy;                // what the area function needs, resolved from the above
+    std::vector<Wall> outlines;                        // vocal-tract outlines that are not contact surfaces
+    SpeakerAnatomy anatomy;                            // what the area function needs, resolved from the above
 
     Eigen::Vector2d position(const FiberPoint& p, const std::vector<Eigen::Vector2d>& x) const;
     double fiberLength(const Fiber& f, const std::vector<Eigen::Vector2d>& x) const;

@@ -51,12 +51,12 @@ struct SimulationSettings {
     // Factorise the Newton matrix's symmetric part by Cholesky (LU where it is not positive
     // definite); false: always J's own LU. The same motion within the tolerances, ≈ 10 % faster.
     bool symmetric_factorisation = true;
-    void validate() const;          // throws std::invalid_argument
+    void validate() const;  // throws std::invalid_argument
 };
 
 struct TongueFrame {
     double time_s = 0;
-    std::vector<Eigen::Vector2d> x;        // node positions, m
+    std::vector<Eigen::Vector2d> x;  // node positions, m
     double penetration_m = 0, contact_force_n = 0;
     std::vector<double> wall_contact_force_n;  // per model wall, N
     std::vector<double> muscle_force_n;        // per muscle (summed fibre tension), N
@@ -80,7 +80,7 @@ public:
     // on the free dofs, K = −∂r/∂x and C = −∂r/∂v of every force (tissue with its activation
     // stiffening, damping, muscles with their rank-one terms, hyoid springs, contact), dense.
     struct Linearisation {
-        Eigen::VectorXd mass;    // lumped, kg
+        Eigen::VectorXd mass;                // lumped, kg
         Eigen::MatrixXd damping, stiffness;  // N·s/m, N/m
     };
     Linearisation linearise(const Vector& x, const std::vector<double>& lambda_offset_m);
@@ -113,7 +113,7 @@ private:
     FemBody body_;
     TongueForces forces_;
     Vector mass_;
-    SparseMatrix pattern_, damping_k_;  // K₀(s), the stiffened rest tangent, in the joint pattern
+    SparseMatrix pattern_, damping_k_;   // K₀(s), the stiffened rest tangent, in the joint pattern
     std::vector<int> fem_slot_;          // FEM tangent value k → joint pattern value index
     std::vector<int> diag_slot_;         // per dof: its diagonal entry
     SparseMatrix kint_, kx_, kv_, jac_;  // work matrices (fixed patterns)
@@ -128,9 +128,9 @@ private:
     Eigen::PartialPivLU<NewtonMatrix> lu_;
     bool use_llt_ = false;
     std::vector<int> free_dofs_, free_index_;  // free dof k ↔ dof; dof → free index or −1
-    double newton_a0_ = -1;              // the α₀ lu_ was made for; < 0: none
-    bool slow_step_ = false;             // the last step needed many iterations: refresh at once
-    int stuck_node_ = 0;                 // node of the largest Newton correction (for messages)
+    double newton_a0_ = -1;                    // the α₀ lu_ was made for; < 0: none
+    bool slow_step_ = false;                   // the last step needed many iterations: refresh at once
+    int stuck_node_ = 0;                       // node of the largest Newton correction (for messages)
     std::vector<bool> fixed_;
     std::vector<double> stiffening_;
     SimulationStats stats_;

@@ -13,7 +13,7 @@
 namespace glossa::biomech {
 
 struct TongueSurface {
-    std::vector<int> contour;   // node indices, root → tip
+    std::vector<int> contour;        // node indices, root → tip
     std::array<int, 4> landmarks{};  // TT, TB, TD, TR node indices
     static constexpr const char* kLandmarkNames[4] = {"TT", "TB", "TD", "TR"};
 };

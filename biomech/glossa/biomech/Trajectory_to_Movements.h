@@ -36,8 +36,8 @@ struct Movement {
     double start_s = 0, end_s = 0;  // onset, offset: the threshold crossings, interpolated
     double peak_time_s = 0;         // the time of the peak speed (parabola through 3 samples)
     double peak_speed_m_s = 0;
-    double amplitude_m = 0;         // distance between the (filtered) positions at onset and offset
-    int speed_peaks = 1;            // distinct speed peaks within [start, end]
+    double amplitude_m = 0;  // distance between the (filtered) positions at onset and offset
+    int speed_peaks = 1;     // distinct speed peaks within [start, end]
     double duration_s() const { return end_s - start_s; }
     double peakTimeRel() const { return (peak_time_s - start_s) / duration_s(); }
     // Munhall, Ostry & Parush 1985 (J Exp Psychol HPP 11(4): 457–474): nearly constant across

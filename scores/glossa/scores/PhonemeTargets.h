@@ -18,25 +18,25 @@ enum class Glottis { voiced, voiceless, silent };
 
 struct PhonemeTarget {
     std::map<std::string, double> lambda_offset_m;  // muscles not named stay at rest (0)
-    LipTube lips;                // the lip tube (file: lip_height_mm, lip_width_mm, lip_length_mm)
+    LipTube lips;                                   // the lip tube (file: lip_height_mm, lip_width_mm, lip_length_mm)
     Glottis glottis = Glottis::voiced;
-    bool stop = false;           // a stop: the score's segment holds the closure and its release
-    double aspiration_s = 0;     // stops: voice onset delay after the segment's end (aspiration)
-    std::string source;          // where the numbers come from
+    bool stop = false;        // a stop: the score's segment holds the closure and its release
+    double aspiration_s = 0;  // stops: voice onset delay after the segment's end (aspiration)
+    std::string source;       // where the numbers come from
 };
 
 struct CommandTiming {
-    double transition_s = 0.06;  // λ moves from one target to the next in this time (constant rate)
-    double lead_s = 0.04;        // a command switches this long before its segment starts
+    double transition_s = 0.06;    // λ moves from one target to the next in this time (constant rate)
+    double lead_s = 0.04;          // a command switches this long before its segment starts
     double voicing_ramp_s = 0.02;  // voicing rises/falls over this time around boundaries
-    void validate() const;       // throws std::invalid_argument
+    void validate() const;         // throws std::invalid_argument
 };
 
 struct TargetTable {
     std::string file;
     CommandTiming timing;
-    std::map<std::string, PhonemeTarget> phonemes;  // X-SAMPA name → target
-    std::vector<std::string> muscles;               // every muscle named anywhere, sorted
+    std::map<std::string, PhonemeTarget> phonemes;              // X-SAMPA name → target
+    std::vector<std::string> muscles;                           // every muscle named anywhere, sorted
     const PhonemeTarget& at(const std::string& phoneme) const;  // throws std::out_of_range
 };
 

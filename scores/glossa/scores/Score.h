@@ -25,8 +25,8 @@ struct PitchPoint {
 
 struct Score {
     std::string file;
-    std::vector<Segment> segments;   // contiguous, increasing
-    std::vector<PitchPoint> pitch;   // increasing time; empty: the default contour
+    std::vector<Segment> segments;  // contiguous, increasing
+    std::vector<PitchPoint> pitch;  // increasing time; empty: the default contour
     double duration_s() const { return segments.empty() ? 0.0 : segments.back().end_s - segments.front().start_s; }
 };
 

@@ -32,19 +32,19 @@ struct GlottalPoint {
 
 struct Articulation {
     double start_s = 0, end_s = 0;
-    std::vector<Segment> segments;         // as rendered (times after the rate)
-    MotorCommands lambda;                  // every muscle of the table
-    std::vector<double> switch_s;          // when each segment's targets take over (one per segment)
-    std::vector<LipPoint> lips;            // piecewise-linear, held outside
-    std::vector<GlottalPoint> glottis;     // piecewise-linear, held outside
-    std::vector<PitchPoint> pitch;         // piecewise-linear, held outside; never empty
-    LipTube lipsAt(double t) const;        // the lip tube at time t
+    std::vector<Segment> segments;      // as rendered (times after the rate)
+    MotorCommands lambda;               // every muscle of the table
+    std::vector<double> switch_s;       // when each segment's targets take over (one per segment)
+    std::vector<LipPoint> lips;         // piecewise-linear, held outside
+    std::vector<GlottalPoint> glottis;  // piecewise-linear, held outside
+    std::vector<PitchPoint> pitch;      // piecewise-linear, held outside; never empty
+    LipTube lipsAt(double t) const;     // the lip tube at time t
 };
 
 struct ArticulationSettings {
-    double rate = 1;                       // > 0; 2 = twice as fast
+    double rate = 1;  // > 0; 2 = twice as fast
     double default_f0_start_hz = 100, default_f0_end_hz = 85;
-    void validate() const;                 // throws std::invalid_argument
+    void validate() const;  // throws std::invalid_argument
 };
 
 // Throws std::out_of_range when a segment's phoneme has no target in the table (readers check

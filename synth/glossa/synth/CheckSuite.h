@@ -17,9 +17,12 @@ struct Expectation {
     std::string segment;           // X-SAMPA
     int occurrence = 0;            // 0: every occurrence
     std::string source = "audio";  // "audio" | "area"
-    struct Range { int formant; double lo, hi; };
-    std::vector<Range> formants;   // formant 1..4
-    int closure = -1;              // -1: not checked, 0: no occlusion, 1: an occlusion
+    struct Range {
+        int formant;
+        double lo, hi;
+    };
+    std::vector<Range> formants;  // formant 1..4
+    int closure = -1;             // -1: not checked, 0: no occlusion, 1: an occlusion
 };
 
 struct CheckCase {
@@ -41,26 +44,31 @@ CheckSuite readCheckSuite(const std::string& path);
 CheckSuite parseCheckSuite(const std::string& text, const std::string& path);
 
 struct CheckResult {
-    std::string case_name, what;   // what: e.g. "a F1_hz (audio)" or "k closure"
+    std::string case_name, what;  // what: e.g. "a F1_hz (audio)" or "k closure"
     bool pass = false;
-    double measured = 0;           // Hz, or 1/0 for a closure
-    std::string measured_text;     // as printed: "574" or "true"
-    std::string expected;          // e.g. "[550, 800]" or "true"
-    double seconds = 0;            // render time of the case (on its first result)
+    double measured = 0;        // Hz, or 1/0 for a closure
+    std::string measured_text;  // as printed: "574" or "true"
+    std::string expected;       // e.g. "[550, 800]" or "true"
+    double seconds = 0;         // render time of the case (on its first result)
 };
 
 }  // namespace glossa::synth
 
-namespace glossa::scores { struct TargetTable; struct Score; }
-namespace glossa::biomech { struct TongueModel; }
+namespace glossa::scores {
+struct TargetTable;
+struct Score;
+}  // namespace glossa::scores
+namespace glossa::biomech {
+struct TongueModel;
+}
 
 namespace glossa::synth {
 
 // Renders the case's score (read and checked against the targets by the caller: the default
 // pipeline, the case's rate) and measures every expectation. A failed simulation is a
 // SimulationError.
-std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score, const scores::TargetTable& targets,
-                                      const biomech::TongueModel& model);
+std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
+                                      const scores::TargetTable& targets, const biomech::TongueModel& model);
 
 // JUnit XML (one testsuite, one testcase per expectation) for CI dashboards.
 std::string formatJUnit(const std::string& suite_name, const std::vector<CheckResult>& results);

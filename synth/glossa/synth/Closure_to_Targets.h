@@ -22,19 +22,19 @@ struct ClosureFitSettings {
     std::vector<std::string> muscles = {"GGP", "GGM", "GGA", "STY", "HG", "MH", "IL", "SL", "VERT"};
     double lambda_min_m = -0.100, lambda_max_m = 0.0;
     double contact_min_n = 0.5, contact_max_n = 5.0;
-    double occlusion_area_m2 = 1e-6;   // 0.01 cm²
-    double penalty_weight = 10;        // W
+    double occlusion_area_m2 = 1e-6;  // 0.01 cm²
+    double penalty_weight = 10;       // W
     int max_evaluations = 300;
     double ramp_s = 0.1, hold_s = 0.35;
-    void validate() const;             // throws std::invalid_argument
+    void validate() const;  // throws std::invalid_argument
 };
 
 // What a held posture does at the velum.
 struct VelarClosure {
-    bool occluded = false;             // an occlusion on the velum, none elsewhere
-    double velar_area_m2 = 0;          // the narrowest section on the velum
-    double other_occlusions = 0;       // grid lines occluded elsewhere
-    double contact_force_n = 0;        // against the palate–velum–pharynx wall
+    bool occluded = false;                // an occlusion on the velum, none elsewhere
+    double velar_area_m2 = 0;             // the narrowest section on the velum
+    double other_occlusions = 0;          // grid lines occluded elsewhere
+    double contact_force_n = 0;           // against the palate–velum–pharynx wall
     double place_x_m = 0, place_y_m = 0;  // the narrowest velar line's wall end
 };
 
@@ -44,7 +44,7 @@ VelarClosure velarClosure(const biomech::TongueModel& model, const VocalTract& t
                           double occlusion_area_m2 = 1e-6);
 
 struct ClosureFit {
-    scores::PhonemeTarget target;      // the start with the fitted λ
+    scores::PhonemeTarget target;  // the start with the fitted λ
     VelarClosure closure;
     std::vector<double> muscle_force_n;  // at the held posture, per model muscle
     double cost = 0, effort = 0, violation = 0;
@@ -52,7 +52,7 @@ struct ClosureFit {
 };
 
 // Throws std::invalid_argument for unknown muscles, a model without the velum landmarks.
-ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueModel& model, const ClosureFitSettings& settings,
-                      const std::function<void(int, double)>& progress = {});
+ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueModel& model,
+                      const ClosureFitSettings& settings, const std::function<void(int, double)>& progress = {});
 
 }  // namespace glossa::synth

@@ -21,15 +21,15 @@ namespace glossa::synth {
 struct VowelFitSettings {
     std::vector<std::string> muscles = {"GGP", "GGM", "GGA", "STY", "HG", "IL", "SL", "VERT"};
     double lambda_min_m = -0.060, lambda_max_m = 0.0;
-    bool fit_lips = true;                  // lip height 2–25 mm, width 8–55 mm, length 6–25 mm
-    double effort_weight = 0.001;          // w
+    bool fit_lips = true;          // lip height 2–25 mm, width 8–55 mm, length 6–25 mm
+    double effort_weight = 0.001;  // w
     int max_evaluations = 200;
     double ramp_s = 0.1, hold_s = 0.35;
-    void validate() const;                 // throws std::invalid_argument
+    void validate() const;  // throws std::invalid_argument
 };
 
 struct VowelFit {
-    scores::PhonemeTarget target;          // the start with the fitted λ and lips
+    scores::PhonemeTarget target;              // the start with the fitted λ and lips
     std::vector<acoustics::Formant> formants;  // achieved (exact)
     double cost = 0, formant_error = 0, effort = 0;
     int evaluations = 0;
@@ -37,7 +37,8 @@ struct VowelFit {
 };
 
 // Throws std::invalid_argument for unknown muscles or bad targets.
-VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeTarget& start, const biomech::TongueModel& model,
-                  const VowelFitSettings& settings, const std::function<void(int, double)>& progress = {});
+VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeTarget& start,
+                  const biomech::TongueModel& model, const VowelFitSettings& settings,
+                  const std::function<void(int, double)>& progress = {});
 
 }  // namespace glossa::synth

@@ -20,19 +20,19 @@ namespace glossa::synth {
 
 struct SpeechSettings {
     scores::ArticulationSettings articulation;
-    biomech::SimulationSettings simulation;   // frame_s: the area-function frame period
+    biomech::SimulationSettings simulation;  // frame_s: the area-function frame period
     acoustics::RenderSettings render;
-    bool formants = false;                    // step 5
+    bool formants = false;  // step 5
     acoustics::FormantSearch formant_search;
-    void validate() const;                    // throws std::invalid_argument
+    void validate() const;  // throws std::invalid_argument
 };
 
 struct Speech {
     scores::Articulation articulation;
     std::vector<biomech::TongueFrame> frames;
-    acoustics::AreaFunctionSequence areas;    // one per tongue frame
+    acoustics::AreaFunctionSequence areas;                  // one per tongue frame
     std::vector<std::vector<acoustics::Formant>> formants;  // per frame (step 5), else empty
-    acoustics::Waveform sound;                // radiated pressure, Pa at 1 m
+    acoustics::Waveform sound;                              // radiated pressure, Pa at 1 m
     biomech::SimulationStats tongue_stats;
     double tongue_s = 0, areas_s = 0, sound_s = 0, formants_s = 0;  // compute time per stage
 };
@@ -43,7 +43,6 @@ acoustics::SourceControls sourceControls(const scores::Articulation& a);
 // `progress(stage, fraction)`: stage is "tongue", "areas", "sound" or "formants".
 // Throws SimulationError (naming the time) when the tongue or the waveguide fails.
 Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targets, const biomech::TongueModel& model,
-                     const SpeechSettings& settings,
-                     const std::function<void(const char*, double)>& progress = {});
+                     const SpeechSettings& settings, const std::function<void(const char*, double)>& progress = {});
 
 }  // namespace glossa::synth
