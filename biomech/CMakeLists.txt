@@ -13,6 +13,7 @@ add_library(glossa_biomech
   TongueModes.cpp
   Trajectory_to_Movements.cpp
   TongueFrames_csv.cpp
+  LandmarkTracks_csv.cpp
 )
 target_include_directories(glossa_biomech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glossa_biomech PUBLIC glossa_core Eigen3::Eigen PRIVATE glossa_warnings nlohmann_json::nlohmann_json)

@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 
@@ -131,6 +134,71 @@ void requireTargets(const Score& score, const TargetTable& table) {
     for (const auto& seg : score.segments)
         if (!table.phonemes.count(seg.phoneme))
             throw InputError(score.file, seg.line, "no target for phoneme '" + seg.phoneme + "' in " + table.file);
+}
+
+namespace {
+
+// A TOML basic string: quotes, backslashes and control characters escaped (TOML 1.0, §String).
+std::string tomlString(const std::string& s) {
+    std::string out = "\"";
+    for (const char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(c));
+            out += buf;
+        } else
+            out += c;
+    }
+    return out + "\"";
+}
+
+// A bare key where TOML allows one (A–Z a–z 0–9 _ -), else a quoted key ("@", IPA symbols).
+std::string tomlKey(const std::string& k) {
+    const bool bare = !k.empty() && std::all_of(k.begin(), k.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
+    return bare ? k : tomlString(k);
+}
+
+const char* glottisName(Glottis g) {
+    switch (g) {
+        case Glottis::voiced:
+            return "voiced";
+        case Glottis::voiceless:
+            return "voiceless";
+        case Glottis::silent:
+            return "silent";
+    }
+    return "voiced";
+}
+
+}  // namespace
+
+std::string formatTargetEntry(const std::string& phoneme, const PhonemeTarget& t) {
+    std::string out = "[phoneme." + tomlKey(phoneme) + "]\n";
+    if (!t.source.empty()) out += "source = " + tomlString(t.source) + "\n";
+    char buf[96];
+    out += "lambda_mm = {";
+    bool first = true;
+    for (const auto& [m, v] : t.lambda_offset_m) {
+        std::snprintf(buf, sizeof buf, "%s %s = %.1f", first ? "" : ",", tomlKey(m).c_str(), v * 1e3);
+        out += buf;
+        first = false;
+    }
+    out += " }\n";
+    std::snprintf(buf, sizeof buf, "lip_height_mm = %.1f\nlip_width_mm = %.1f\nlip_length_mm = %.1f\n",
+                  t.lips.opening_height_m * 1e3, t.lips.opening_width_m * 1e3, t.lips.length_m * 1e3);
+    out += buf;
+    if (t.stop) out += "stop = true\n";
+    if (t.stop || t.glottis != Glottis::voiced) out += std::string("glottis = \"") + glottisName(t.glottis) + "\"\n";
+    if (t.stop || t.aspiration_s != 0) {
+        std::snprintf(buf, sizeof buf, "aspiration_ms = %.0f\n", t.aspiration_s * 1e3);
+        out += buf;
+    }
+    return out;
 }
 
 TargetTable readTargetTable(const std::string& path) { return parseTargetTable(readTextFile(path), path); }

@@ -28,33 +28,6 @@ struct FitOptions {
     bool no_lips = false, closure = false;
 };
 
-// `lambda_mm = { GGP = -12.3, … }`, 0.1 mm.
-std::string lambdaTable(const scores::PhonemeTarget& t) {
-    std::string out = "lambda_mm = {";
-    char buf[64];
-    bool first = true;
-    for (const auto& [m, v] : t.lambda_offset_m) {
-        std::snprintf(buf, sizeof buf, "%s %s = %.1f", first ? "" : ",", m.c_str(), v * 1e3);
-        out += buf;
-        first = false;
-    }
-    return out + " }";
-}
-
-std::string closureEntry(const std::string& stop, const synth::ClosureFit& r, const std::string& command,
-                         const scores::PhonemeTarget& start) {
-    std::ostringstream o;
-    char buf[200];
-    o << "[phoneme." << stop << "]\n";
-    std::snprintf(buf, sizeof buf, " → velar occlusion at (%.1f, %.1f) mm, contact %.2f N, effort %.3f\"\n",
-                  r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3, r.closure.contact_force_n, r.effort);
-    o << "source = \"" << command << buf << lambdaTable(r.target) << "\nstop = true\nglottis = \""
-      << (start.glottis == scores::Glottis::voiced ? "voiced" : "voiceless") << "\"\n";
-    std::snprintf(buf, sizeof buf, "aspiration_ms = %.0f\n", start.aspiration_s * 1e3);
-    o << buf;
-    return o.str();
-}
-
 std::string closureReportCsv(const synth::ClosureFit& r, const biomech::TongueModel& model) {
     std::ostringstream o;
     char buf[512];
@@ -71,22 +44,6 @@ std::string closureReportCsv(const synth::ClosureFit& r, const biomech::TongueMo
                       r.muscle_force_n[m], model.muscles[m].name.c_str(), model.muscles[m].max_force_n);
         o << buf;
     }
-    return o.str();
-}
-
-std::string tomlEntry(const std::string& vowel, const synth::VowelFit& r, const std::string& command) {
-    std::ostringstream o;
-    char buf[160];
-    o << "[phoneme." << (vowel == "@" ? "\"@\"" : vowel) << "]\n";
-    std::snprintf(buf, sizeof buf, " → %.0f/%.0f/%.0f Hz, effort %.3f\"\n",
-                  r.formants.size() > 0 ? r.formants[0].frequency_hz : NAN,
-                  r.formants.size() > 1 ? r.formants[1].frequency_hz : NAN,
-                  r.formants.size() > 2 ? r.formants[2].frequency_hz : NAN, r.effort);
-    o << "source = \"" << command << buf << lambdaTable(r.target);
-    std::snprintf(buf, sizeof buf, "\nlip_height_mm = %.1f\nlip_width_mm = %.1f\nlip_length_mm = %.1f\n",
-                  r.target.lips.opening_height_m * 1e3, r.target.lips.opening_width_m * 1e3,
-                  r.target.lips.length_m * 1e3);
-    o << buf;
     return o.str();
 }
 
@@ -142,8 +99,18 @@ int runClosureFit(const FitOptions& opt) {
     if (!opt.muscles.empty()) command += " --muscles " + opt.muscles;
     if (s.max_evaluations != synth::ClosureFitSettings{}.max_evaluations)
         command += " --max-evaluations " + std::to_string(s.max_evaluations);
-    const scores::PhonemeTarget& start = table.at(from);
-    const std::string entry = closureEntry(stop, r, command, start.stop ? start : table.at("k"));
+    // The stop's lips, glottis and aspiration from the start entry (/k/'s when it starts from a vowel).
+    const scores::PhonemeTarget& start = table.at(from).stop ? table.at(from) : table.at("k");
+    scores::PhonemeTarget target = r.target;
+    target.stop = true;
+    target.glottis = start.glottis;
+    target.aspiration_s = start.aspiration_s;
+    target.lips = start.lips;
+    char result[160];
+    std::snprintf(result, sizeof result, " → velar occlusion at (%.1f, %.1f) mm, contact %.2f N, effort %.3f",
+                  r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3, r.closure.contact_force_n, r.effort);
+    target.source = command + result;
+    const std::string entry = scores::formatTargetEntry(stop, target);
     if (!opt.report.empty()) writeTextFileAtomically(opt.report, closureReportCsv(r, model));
     if (opt.output.empty())
         std::fwrite(entry.data(), 1, entry.size(), stdout);
@@ -200,15 +167,7 @@ Runner addFitCommand(CLI::App& app) {
         if (!table.phonemes.count(from)) throw InputError(opt->targets, 0, "no entry '" + from + "' to start from");
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
         synth::VowelFitSettings s;
-        if (!opt->muscles.empty()) {
-            s.muscles.clear();
-            std::stringstream ss(opt->muscles);
-            for (std::string m; std::getline(ss, m, ',');)
-                if (!model.muscle(m))
-                    throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
-                else
-                    s.muscles.push_back(m);
-        }
+        if (!opt->muscles.empty()) s.muscles = muscleList(opt->muscles, model);
         s.effort_weight = opt->effort;
         s.max_evaluations = opt->max_evaluations;
         s.fit_lips = !opt->no_lips;
@@ -229,7 +188,12 @@ Runner addFitCommand(CLI::App& app) {
         if (s.max_evaluations != synth::VowelFitSettings{}.max_evaluations)
             command += " --max-evaluations " + std::to_string(s.max_evaluations);
         if (opt->no_lips) command += " --no-lips";
-        const std::string entry = tomlEntry(vowel, r, command);
+        scores::PhonemeTarget target = r.target;
+        char result[120];
+        std::snprintf(result, sizeof result, " → %.0f/%.0f/%.0f Hz, effort %.3f", r.formants[0].frequency_hz,
+                      r.formants[1].frequency_hz, r.formants[2].frequency_hz, r.effort);
+        target.source = command + result;
+        const std::string entry = scores::formatTargetEntry(vowel, target);
         if (!opt->report.empty()) writeTextFileAtomically(opt->report, reportCsv(t, r));
         if (opt->output.empty())
             std::fwrite(entry.data(), 1, entry.size(), stdout);

@@ -1,5 +1,5 @@
 // glossa render SCORE [-o OUT.wav] [--formants F.csv] [--areas A.csv] [--motion M.csv]
-//                     [--textgrid T.TextGrid] [--rate R] [--fs HZ]
+//                     [--commands C.csv] [--textgrid T.TextGrid] [--rate R] [--fs HZ]
 // The main job: a phoneme score → λ commands → FEM tongue → area functions → sound (Score_to_Speech).
 #include <cmath>
 #include <cstdio>
@@ -11,6 +11,7 @@
 #include "glossa/AtomicFile.h"
 #include "glossa/DurationLimit.h"
 #include "glossa/InputError.h"
+#include "glossa/MotorCommands_csv.h"
 #include "glossa/acoustics/AreaFunction_io.h"
 #include "glossa/acoustics/FormantTrack_io.h"
 #include "glossa/acoustics/Waveform_io.h"
@@ -23,7 +24,7 @@ namespace glossa::tools {
 namespace {
 
 struct RenderOptions {
-    std::string score, wav = "out.wav", formants, areas, motion, textgrid, contours, forces;
+    std::string score, wav = "out.wav", formants, areas, motion, textgrid, contours, forces, commands;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
     double rate = 1, fs_hz = 44100, frame_s = 0.005;
     uint64_t seed = 1;
@@ -79,6 +80,8 @@ Runner addRenderCommand(CLI::App& app) {
     sub->add_option("--forces", opt->forces,
                     "per frame each muscle's summed fibre force and the total contact force "
                     "(time_s,<MUSCLE>_n,…,contact_n; N)");
+    sub->add_option("--commands", opt->commands,
+                    "the λ motor commands the tongue obeyed (time_s,<MUSCLE>,… in mm; 'glossa simulate' reads it)");
     sub->add_option("--textgrid", opt->textgrid, "the segments as rendered (after --rate), a Praat TextGrid");
     sub->add_option("--rate", opt->rate, "speaking rate: R times faster (timing only; targets unchanged)")
         ->capture_default_str()
@@ -155,6 +158,7 @@ Runner addRenderCommand(CLI::App& app) {
         if (!opt->motion.empty()) writeTextFileAtomically(opt->motion, biomech::motionCsv(sp.frames, surf, model.mesh));
         if (!opt->contours.empty()) writeTextFileAtomically(opt->contours, biomech::contoursCsv(sp.frames, surf));
         if (!opt->forces.empty()) writeTextFileAtomically(opt->forces, biomech::forcesCsv(sp.frames, model));
+        if (!opt->commands.empty()) writeTextFileAtomically(opt->commands, motorCommandsCsv(sp.articulation.lambda));
         if (!opt->textgrid.empty())
             writeTextFileAtomically(
                 opt->textgrid,

@@ -7,10 +7,9 @@
 
 #include "Commands.h"
 #include "glossa/AtomicFile.h"
-#include "glossa/CsvTable.h"
 #include "glossa/DurationLimit.h"
 #include "glossa/InputError.h"
-#include "glossa/MotorCommands.h"
+#include "glossa/MotorCommands_csv.h"
 #include "glossa/biomech/TongueFrames_csv.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/biomech/TongueSurface.h"
@@ -23,37 +22,6 @@ struct SimulateOptions {
     std::string commands, motion, contours, model = biomech::defaultTongueModelPath();
     double frame_s = 0.005, max_duration_s = kDefaultMaxDuration_s;
 };
-
-// COMMANDS.csv: header time_s,<muscle>,…; λ offsets in mm (negative = activation).
-MotorCommands readCommands(const std::string& path, const biomech::TongueForces& forces) {
-    const CsvTable t = readCsvTable(path);
-    if (t.columns.empty() || t.columns[0] != "time_s")
-        throw InputError(path, t.header_line, "the first column must be time_s");
-    MotorCommands c;
-    for (size_t j = 1; j < t.columns.size(); ++j) {
-        if (forces.muscleIndex(t.columns[j]) < 0) {
-            std::string known;
-            for (const auto& n : forces.muscleNames()) known += (known.empty() ? "" : " ") + n;
-            throw InputError(path, t.header_line, "unknown muscle '" + t.columns[j] + "' (known: " + known + ")");
-        }
-        c.muscles.push_back(t.columns[j]);
-    }
-    if (t.rows.empty()) throw InputError(path, t.header_line, "no command rows");
-    for (size_t r = 0; r < t.rows.size(); ++r) {
-        const double time = t.rows[r][0];
-        if (time < 0) throw InputError(path, t.row_lines[r], "time must be >= 0 s");
-        if (!c.time_s.empty() && time <= c.time_s.back()) throw InputError(path, t.row_lines[r], "time must increase");
-        c.time_s.push_back(time);
-        std::vector<double> row;
-        for (size_t j = 1; j < t.columns.size(); ++j) {
-            const double mm = t.rows[r][j];
-            if (std::abs(mm) > 100) throw InputError(path, t.row_lines[r], "λ offset beyond ±100 mm");
-            row.push_back(mm * 1e-3);
-        }
-        c.offset_m.push_back(row);
-    }
-    return c;
-}
 
 }  // namespace
 
@@ -84,7 +52,7 @@ Runner addSimulateCommand(CLI::App& app) {
         biomech::SimulationSettings settings;
         settings.frame_s = opt->frame_s;
         biomech::TongueSimulation sim(model, settings);
-        const MotorCommands commands = readCommands(opt->commands, sim.forces());
+        const MotorCommands commands = readMotorCommands(opt->commands, sim.forces().muscleNames());
         const double t_end = commands.time_s.back();
         if (!(t_end > 0)) throw InputError(opt->commands, 0, "the last command time must be > 0 s");
         requireDuration(opt->commands, 0, t_end, opt->max_duration_s, "the movement");

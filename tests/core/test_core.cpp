@@ -1,6 +1,6 @@
 // core/: the file-edge utilities every stage shares — CsvTable (values with their line numbers,
 // FILE:LINE errors), AtomicFile (no output file unless complete), PiecewiseLinear (the one
-// interpolation rule), findDataFile (installed data before the source tree).
+// interpolation rule), findDataFile (installed data before the source tree), the λ-command files.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +14,7 @@
 #include "glossa/CsvTable.h"
 #include "glossa/DataFiles.h"
 #include "glossa/InputError.h"
+#include "glossa/MotorCommands_csv.h"
 #include "glossa/PiecewiseLinear.h"
 
 namespace fs = std::filesystem;
@@ -180,4 +181,35 @@ TEST(DataFiles, EnvironmentThenInstalledThenSourceTree) {
     ASSERT_EQ(::unsetenv("GLOSSA_DATA_DIR"), 0);
     EXPECT_EQ(findDataFile("x.txt", d / "src"), d / "src/x.txt");
     EXPECT_FALSE(executableDirectory().empty());
+}
+
+// The λ-command files (`glossa simulate` reads them, `glossa render --commands` writes them):
+// what is written reads back to its 1-µm resolution; bad files fail at their line.
+TEST(MotorCommandsCsv, WrittenCommandsReadBackAndBadOnesFailAtTheirLine) {
+    MotorCommands c;
+    c.muscles = {"GGP", "STY"};
+    c.time_s = {0, 0.065, 0.1155};
+    c.offset_m = {{0, 0}, {-0.0108123, -0.0459}, {-0.003, 0.0004}};
+    const std::string text = motorCommandsCsv(c);
+    const MotorCommands r = parseMotorCommands(text, "c.csv", {"GGP", "HG", "STY"});
+    ASSERT_EQ(r.muscles, c.muscles);
+    ASSERT_EQ(r.time_s.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        EXPECT_NEAR(r.time_s[i], c.time_s[i], 1e-9);
+        for (size_t m = 0; m < 2; ++m) EXPECT_NEAR(r.offset_m[i][m], c.offset_m[i][m], 0.6e-6);
+    }
+    EXPECT_NEAR(r.at(0.09)[1], c.at(0.09)[1], 1e-6);  // the same piecewise-linear commands
+    auto lineOf = [](const std::string& bad) {
+        try {
+            parseMotorCommands(bad, "bad.csv", {"GGP", "STY"});
+        } catch (const InputError& e) { return e.line(); }
+        return -1;
+    };
+    EXPECT_EQ(lineOf("time_s,GGP\n0,0\n0.1,-5\n0.1,-6\n"), 4);  // time not increasing
+    EXPECT_EQ(lineOf("time_s,GGP\n0,0\n0.1,-150\n"), 3);        // beyond ±100 mm
+    EXPECT_EQ(lineOf("time_s,XYZ\n0,0\n"), 1);                  // unknown muscle
+    EXPECT_EQ(lineOf("time_s,GGP,GGP\n0,0,0\n"), 1);            // a muscle twice
+    EXPECT_EQ(lineOf("t,GGP\n0,0\n"), 1);                       // first column not time_s
+    EXPECT_EQ(lineOf("time_s,GGP\n-1,0\n"), 2);                 // negative time
+    EXPECT_EQ(lineOf("time_s,GGP\n"), 1);                       // no rows
 }

@@ -140,3 +140,41 @@ TEST(Articulation, MissingTargetIsAnError) {
     const TargetTable t = parseTargetTable(kTable, "t.toml");
     EXPECT_THROW(scoreToArticulation(parseScore("0 0.1 _\n0.1 0.2 u\n", "s.txt"), t, {}), std::out_of_range);
 }
+
+// The writer of `glossa fit`'s entries: what it writes reads back as the same target, to the
+// file's 0.1-mm (λ, lips) and 1-ms (aspiration) resolution, whatever the phoneme's name and the
+// characters of its source.
+TEST(TargetTable, AnEntryWrittenReadsBackAsTheSameTarget) {
+    PhonemeTarget k;
+    k.lambda_offset_m = {{"GGP", -0.01083}, {"STY", -0.04594}};
+    k.stop = true;
+    k.glottis = Glottis::voiceless;
+    k.aspiration_s = 0.035;
+    k.lips = {.length_m = 0.012, .opening_height_m = 0.0084, .opening_width_m = 0.047};
+    k.source = "glossa fit k --closure → \"velar\" \\ occlusion\tat (4.8, 109.0) mm";
+    PhonemeTarget schwa;
+    schwa.lambda_offset_m = {{"HG", -0.0021}};
+    schwa.lips = {.length_m = 0.006, .opening_height_m = 0.025, .opening_width_m = 0.051};
+    const std::string text = "[phoneme._]\nglottis = \"silent\"\n" + formatTargetEntry("k", k) + "\n" +
+                             formatTargetEntry("@", schwa) + "\n" + formatTargetEntry("ɛ", schwa);
+    const TargetTable t = parseTargetTable(text, "fit.toml");
+    ASSERT_EQ(t.phonemes.count("k"), 1u);
+    ASSERT_EQ(t.phonemes.count("@"), 1u);
+    ASSERT_EQ(t.phonemes.count("E"), 1u) << "the IPA ɛ is quoted and read as X-SAMPA E";
+    const PhonemeTarget& r = t.at("k");
+    EXPECT_EQ(r.source, k.source);
+    ASSERT_EQ(r.lambda_offset_m.size(), 2u);
+    EXPECT_NEAR(r.lambda_offset_m.at("GGP"), -0.0108, 1e-9);
+    EXPECT_NEAR(r.lambda_offset_m.at("STY"), -0.0459, 1e-9);
+    EXPECT_TRUE(r.stop);
+    EXPECT_EQ(r.glottis, Glottis::voiceless);
+    EXPECT_NEAR(r.aspiration_s, 0.035, 1e-9);
+    EXPECT_NEAR(r.lips.length_m, 0.012, 1e-9);
+    EXPECT_NEAR(r.lips.opening_height_m, 0.0084, 1e-9);
+    EXPECT_NEAR(r.lips.opening_width_m, 0.047, 1e-9);
+    const PhonemeTarget& s = t.at("@");
+    EXPECT_FALSE(s.stop);
+    EXPECT_EQ(s.glottis, Glottis::voiced);
+    EXPECT_NEAR(s.lambda_offset_m.at("HG"), -0.0021, 1e-9);
+    EXPECT_NEAR(s.lips.opening_width_m, 0.051, 1e-9);
+}

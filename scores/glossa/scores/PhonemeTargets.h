@@ -45,6 +45,11 @@ struct TargetTable {
 TargetTable readTargetTable(const std::string& path);
 TargetTable parseTargetTable(const std::string& text, const std::string& name);
 
+// One phoneme's entry as the table's TOML (`[phoneme.X]`, source, lambda_mm, lips; stop,
+// glottis and aspiration where they differ from a vowel's), λ and lips to 0.1 mm, aspiration to
+// 1 ms: what `glossa fit` writes, and what parseTargetTable reads back to the same target.
+std::string formatTargetEntry(const std::string& phoneme, const PhonemeTarget& target);
+
 // Every phoneme of the score has a target in the table, else an InputError at the score's
 // FILE:LINE naming the table.
 void requireTargets(const Score& score, const TargetTable& table);
