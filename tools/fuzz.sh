@@ -30,7 +30,7 @@ seeds() {  # target → folders and files of seeds
     csv)     echo biomech/examples $M/commands $M/areas ;;
     targets) echo scores/data $M/targets ;;
     model)   echo biomech/data $M/model ;;
-    suite)   echo tests/acoustic $M/suite ;;
+    suite)   echo tests/regression $M/suite ;;
     audio)   echo tests/fuzz/seeds/audio ;;
     jobs)    echo tools/examples $M/jobs ;;
   esac
