@@ -1,6 +1,8 @@
 #include "glossa/biomech/TongueModel.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "glossa/CsvTable.h"
@@ -50,17 +52,32 @@ int lineOf(const std::string& text, size_t offset) {
 
 Eigen::Vector2d point(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
 
+// An index into `count` nodes or elements: an integer in [0, count). Checked before conversion:
+// nlohmann's get<int> of 1e111 or 2^40 is a C++ out-of-range conversion, not an exception.
+int indexIn(const json& j, int count, const std::string& what) {
+    if (!j.is_number_integer()) throw std::invalid_argument(what + " must be an integer index");
+    const std::int64_t v = j.is_number_unsigned() && j.get<std::uint64_t>() > INT64_MAX ? -1 : j.get<std::int64_t>();
+    if (v < 0 || v >= count) throw std::out_of_range(what + " out of range");
+    return static_cast<int>(v);
+}
+
+std::vector<int> indicesIn(const json& j, int count, const std::string& what) {
+    if (!j.is_array()) throw std::invalid_argument(what + " must be an array of indices");
+    std::vector<int> out;
+    for (const auto& e : j) out.push_back(indexIn(e, count, what));
+    return out;
+}
+
 FiberPoint fiberPoint(const json& j, int nodes, int elements) {
     FiberPoint p;
     if (j.contains("node")) {
-        p.node = j.at("node").get<int>();
-        if (p.node < 0 || p.node >= nodes) throw std::out_of_range("fibre node out of range");
+        p.node = indexIn(j.at("node"), nodes, "fibre node");
     } else if (j.contains("element")) {
         p.kind = FiberPoint::Kind::embedded;
-        p.element = j.at("element").get<int>();
+        p.element = indexIn(j.at("element"), elements, "fibre element");
         p.xi = j.at("xi").get<double>();
         p.eta = j.at("eta").get<double>();
-        if (p.element < 0 || p.element >= elements || std::abs(p.xi) > 1 + 1e-9 || std::abs(p.eta) > 1 + 1e-9)
+        if (std::abs(p.xi) > 1 + 1e-9 || std::abs(p.eta) > 1 + 1e-9)
             throw std::out_of_range("embedded fibre point outside its element");
     } else {
         p.kind = FiberPoint::Kind::fixed;
@@ -114,20 +131,18 @@ TongueModel fromJson(const json& j) {
     const int nn = m.mesh.nodeCount();
     for (const auto& e : j.at("elements")) {
         std::array<int, 4> q{};
-        for (int a = 0; a < 4; ++a) {
-            q[a] = e.at(a).get<int>();
-            if (q[a] < 0 || q[a] >= nn) throw std::out_of_range("element node out of range");
-        }
+        if (!e.is_array() || e.size() != 4) throw std::invalid_argument("an element must list 4 nodes");
+        for (int a = 0; a < 4; ++a) q[a] = indexIn(e.at(a), nn, "element node");
         m.mesh.quads.push_back(q);
     }
     const int ne = m.mesh.elementCount();
-    m.fixed_nodes = j.at("fixed_nodes").get<std::vector<int>>();
-    m.hyoid_nodes = j.at("hyoid_nodes").get<std::vector<int>>();
+    m.fixed_nodes = indicesIn(j.at("fixed_nodes"), nn, "fixed node");
+    m.hyoid_nodes = indicesIn(j.at("hyoid_nodes"), nn, "hyoid node");
     for (const auto& mj : j.at("muscles")) {
         Muscle mu;
         mu.name = mj.at("name").get<std::string>();
         mu.max_force_n = mj.at("max_force_n").get<double>();
-        mu.elements = mj.at("elements").get<std::vector<int>>();
+        mu.elements = indicesIn(mj.at("elements"), ne, "muscle element");
         for (const auto& fj : mj.at("fibers")) {
             Fiber f;
             for (const auto& pj : fj) f.points.push_back(fiberPoint(pj, nn, ne));
