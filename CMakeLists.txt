@@ -41,6 +41,11 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)
+# The tongue's integrator (IDA), static solver (KINSOL) and their sparse LU (SuiteSparse KLU through
+# SUNDIALS' sunlinsol_klu): Debian ships SUNDIALSConfig.cmake; KLU has cmake/FindKLU.cmake.
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+find_package(SUNDIALS 6 REQUIRED COMPONENTS ida kinsol sunlinsolklu sunmatrixsparse nvecserial)
+find_package(KLU REQUIRED)
 
 # Where the shared reference data lives (a sibling of the repository, see README).
 set(GLOSSA_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "glossa shared/ reference folder")

@@ -8,6 +8,7 @@ add_library(glossa_biomech
   StaticSolver.cpp
   TongueModel.cpp
   TongueForces.cpp
+  TongueDynamics.cpp
   TongueSurface.cpp
   TongueSimulation.cpp
   TongueModes.cpp
@@ -15,7 +16,8 @@ add_library(glossa_biomech
   TongueFrames_csv.cpp
 )
 target_include_directories(glossa_biomech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glossa_biomech PUBLIC glossa_core Eigen3::Eigen PRIVATE glossa_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(glossa_biomech PUBLIC glossa_core Eigen3::Eigen PRIVATE glossa_warnings nlohmann_json::nlohmann_json
+  SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::nvecserial KLU::KLU)
 # The source-tree copy of the data, for a program run from the build tree (core/glossa/DataFiles.h).
 target_compile_definitions(glossa_biomech PRIVATE GLOSSA_BIOMECH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 install(FILES data/tongue2d.json DESTINATION share/glossa)

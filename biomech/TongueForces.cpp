@@ -123,6 +123,7 @@ void TongueForces::patternEntries(std::vector<Eigen::Triplet<double>>& entries) 
 }
 
 void TongueForces::bindPattern(const SparseMatrix& pattern) {
+    bound_nonzeros_ = pattern.nonZeros();
     for (auto& fd : fibers_) {
         fd.segment_slot.clear();
         for (const auto& seg : fd.segment_dofs) {
@@ -363,17 +364,17 @@ void TongueForces::addContact(const Vector& x, const Vector& v, Vector& f, Spars
         }
 }
 
-void TongueForces::add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
-                       SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<RankOne>* low_rank,
-                       std::vector<double>* stiffening, Report* report) const {
-    if ((dfdx != nullptr) != (low_rank != nullptr) || (dfdx != nullptr) != (dfdv != nullptr))
-        throw std::logic_error("TongueForces::add: dfdx, dfdv and low_rank go together");
+void TongueForces::evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
+                            Derivatives* d, std::vector<double>* tension, Report* report) const {
+    SparseMatrix* dfdx = d ? &d->dfdx : nullptr;
+    SparseMatrix* dfdv = d ? &d->dfdv : nullptr;
+    std::vector<RankOne>* low_rank = d ? &d->low_rank : nullptr;
     if (low_rank) low_rank->clear();
-    std::vector<double> tension(names_.size(), 0.0);
+    if (tension) tension->assign(names_.size(), 0.0);
     for (const auto& fd : fibers_) {
         double t = 0;
         addFiber(fd, lambda_offset_m[fd.muscle], x, v, f, dfdx, low_rank, t);
-        tension[fd.muscle] += t;
+        if (tension) (*tension)[fd.muscle] += t;
     }
     for (size_t h = 0; h < model_.hyoid_nodes.size(); ++h) {
         const int n = model_.hyoid_nodes[h];
@@ -386,15 +387,50 @@ void TongueForces::add(const Vector& x, const Vector& v, const std::vector<doubl
     }
     if (report) *report = Report{};
     addContact(x, v, f, dfdx, dfdv, report);
-    if (stiffening) {  // the most active muscle covering an element sets its stiffness
-        stiffening->assign(model_.mesh.elementCount(), 1.0);
-        for (size_t m = 0; m < names_.size(); ++m) {
-            const double activation = std::min(1.0, tension[m] / model_.muscles[m].max_force_n);
-            for (int e : muscle_elements_[m])
-                (*stiffening)[e] = std::max((*stiffening)[e], 1 + (s_.muscle.max_stiffening - 1) * activation);
-        }
+}
+
+std::vector<double> TongueForces::add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m,
+                                      Vector& f) const {
+    std::vector<double> tension;
+    evaluate(x, v, lambda_offset_m, f, nullptr, &tension, nullptr);
+    return tension;
+}
+
+std::vector<double> TongueForces::add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m,
+                                      Vector& f, Derivatives& d) const {
+    if (d.dfdx.nonZeros() != bound_nonzeros_ || d.dfdv.nonZeros() != bound_nonzeros_)
+        throw std::logic_error("TongueForces::add: derivative matrices without the bound pattern");
+    std::vector<double> tension;
+    evaluate(x, v, lambda_offset_m, f, &d, &tension, nullptr);
+    return tension;
+}
+
+// Payan & Perrier 1997: E rises linearly with activation (tension over maximal force) to
+// max_stiffening; the most active muscle covering an element sets its stiffness.
+std::vector<double> TongueForces::stiffening(const std::vector<double>& tension_n) const {
+    std::vector<double> factor(model_.mesh.elementCount(), 1.0);
+    for (size_t m = 0; m < names_.size(); ++m) {
+        const double activation = std::min(1.0, tension_n[m] / model_.muscles[m].max_force_n);
+        for (int e : muscle_elements_[m])
+            factor[e] = std::max(factor[e], 1 + (s_.muscle.max_stiffening - 1) * activation);
     }
-    if (report) report->muscle_force_n = tension;
+    return factor;
+}
+
+TongueForces::Report TongueForces::report(const Vector& x, const Vector& v,
+                                          const std::vector<double>& lambda_offset_m) const {
+    Vector scratch = Vector::Zero(x.size());
+    Report r;
+    std::vector<double> tension;
+    evaluate(x, v, lambda_offset_m, scratch, nullptr, &tension, &r);
+    r.muscle_force_n = std::move(tension);
+    return r;
+}
+
+std::vector<std::vector<int>> TongueForces::fiberDofs() const {
+    std::vector<std::vector<int>> dofs;
+    for (const auto& fd : fibers_) dofs.push_back(fd.dofs);
+    return dofs;
 }
 
 }  // namespace glossa::biomech

@@ -157,9 +157,11 @@ CheckSuite parseCheckSuite(const std::string& text, const std::string& path) {
 }
 
 std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
-                                      const scores::TargetTable& targets, const biomech::TongueModel& model) {
+                                      const scores::TargetTable& targets, const biomech::TongueModel& model,
+                                      double tolerance_m) {
     const auto t_start = std::chrono::steady_clock::now();
     SpeechSettings s;
+    s.simulation.tolerance_m = tolerance_m;
     s.articulation.rate = c.rate;
     s.formants = std::any_of(c.expect.begin(), c.expect.end(),
                              [](const Expectation& e) { return e.source == "area" && !e.formants.empty(); });

@@ -91,6 +91,7 @@ ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueM
     }
     biomech::SimulationSettings ss;
     ss.frame_s = s.hold_s;  // only the held posture is needed
+    ss.tolerance_m = s.tolerance_m;
     biomech::TongueSimulation sim(model, ss);
     const VocalTract tract(model);
     ClosureFit best;

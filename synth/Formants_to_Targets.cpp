@@ -74,6 +74,7 @@ private:
     static biomech::SimulationSettings settings(const VowelFitSettings& s) {
         biomech::SimulationSettings ss;
         ss.frame_s = s.hold_s;  // only the final posture is needed
+        ss.tolerance_m = s.tolerance_m;
         return ss;
     }
 };

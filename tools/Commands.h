@@ -11,6 +11,15 @@ namespace glossa::tools {
 enum ExitCode { kOk = 0, kCheckFailed = 1, kBadInput = 2, kSimulationFailed = 3 };
 
 using Runner = std::function<int()>;
+
+// `--tolerance MM`: the tongue integrator's absolute position tolerance (simulate, render, fit,
+// check), into `tolerance_mm`, which holds the default.
+inline void addToleranceOption(CLI::App* sub, double& tolerance_mm) {
+    sub->add_option("--tolerance", tolerance_mm,
+                    "tongue integrator's absolute position tolerance, mm (velocities scaled consistently)")
+        ->check(CLI::Range(1e-5, 1.0))
+        ->capture_default_str();
+}
 Runner addTransferCommand(CLI::App& app);
 Runner addTubeCommand(CLI::App& app);
 Runner addFormantsCommand(CLI::App& app);

@@ -20,6 +20,7 @@ namespace {
 struct CheckOptions {
     std::string suite, junit;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
+    double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
 };
 
 }  // namespace
@@ -35,6 +36,7 @@ Runner addCheckCommand(CLI::App& app) {
     sub->add_option("--junit", opt->junit, "also write the results as JUnit XML");
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
     sub->add_option("--targets", opt->targets, "phoneme target table (TOML)")->capture_default_str();
+    addToleranceOption(sub, opt->tolerance_mm);
     sub->footer(
         "One line per expectation: PASS|FAIL case: what = measured, expected range; then 'N passed, N failed'.\n"
         "Formants are medians over the segment's middle half: source \"audio\" = glossa's Praat-compatible tracker\n"
@@ -58,7 +60,7 @@ Runner addCheckCommand(CLI::App& app) {
         for (size_t i = 0; i < suite.cases.size(); ++i) {
             const auto& c = suite.cases[i];
             if (::isatty(2)) std::fprintf(stderr, "check: rendering '%s'…\r", c.name.c_str());
-            for (const auto& r : synth::runCheckCase(c, scores_of_cases[i], targets, model)) {
+            for (const auto& r : synth::runCheckCase(c, scores_of_cases[i], targets, model, 1e-3 * opt->tolerance_mm)) {
                 std::printf("%s %s: %s = %s, expected %s\n", r.pass ? "PASS" : "FAIL", r.case_name.c_str(),
                             r.what.c_str(), r.measured_text.c_str(), r.expected.c_str());
                 (r.pass ? passed : failed)++;

@@ -23,10 +23,16 @@ namespace {
 struct FitOptions {
     std::string vowel, start, muscles, output, report;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
-    double f1 = 0, f2 = 0, f3 = 0, effort = 0.001;
+    double f1 = 0, f2 = 0, f3 = 0, effort = 0.001, tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
     int max_evaluations = 200;
     bool no_lips = false, closure = false;
 };
+
+std::string toleranceText(double mm) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", mm);
+    return buf;
+}
 
 // `lambda_mm = { GGP = -12.3, … }`, 0.1 mm.
 std::string lambdaTable(const scores::PhonemeTarget& t) {
@@ -132,6 +138,7 @@ int runClosureFit(const FitOptions& opt) {
     synth::ClosureFitSettings s;
     if (!opt.muscles.empty()) s.muscles = muscleList(opt.muscles, model);
     s.max_evaluations = opt.max_evaluations == FitOptions{}.max_evaluations ? s.max_evaluations : opt.max_evaluations;
+    s.tolerance_m = 1e-3 * opt.tolerance_mm;
     const bool tty = ::isatty(2);
     const synth::ClosureFit r = synth::fitClosure(table.at(from), model, s, [&](int n, double cost) {
         if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
@@ -142,6 +149,7 @@ int runClosureFit(const FitOptions& opt) {
     if (!opt.muscles.empty()) command += " --muscles " + opt.muscles;
     if (s.max_evaluations != synth::ClosureFitSettings{}.max_evaluations)
         command += " --max-evaluations " + std::to_string(s.max_evaluations);
+    if (opt.tolerance_mm != FitOptions{}.tolerance_mm) command += " --tolerance " + toleranceText(opt.tolerance_mm);
     const scores::PhonemeTarget& start = table.at(from);
     const std::string entry = closureEntry(stop, r, command, start.stop ? start : table.at("k"));
     if (!opt.report.empty()) writeTextFileAtomically(opt.report, closureReportCsv(r, model));
@@ -212,6 +220,7 @@ Runner addFitCommand(CLI::App& app) {
         s.effort_weight = opt->effort;
         s.max_evaluations = opt->max_evaluations;
         s.fit_lips = !opt->no_lips;
+        s.tolerance_m = 1e-3 * opt->tolerance_mm;
         const std::array<double, 3> t{opt->f1, opt->f2, opt->f3};
         const bool tty = ::isatty(2);
         const synth::VowelFit r = synth::fitVowel(t, table.at(from), model, s, [&](int n, double cost) {
@@ -229,6 +238,8 @@ Runner addFitCommand(CLI::App& app) {
         if (s.max_evaluations != synth::VowelFitSettings{}.max_evaluations)
             command += " --max-evaluations " + std::to_string(s.max_evaluations);
         if (opt->no_lips) command += " --no-lips";
+        if (opt->tolerance_mm != FitOptions{}.tolerance_mm)
+            command += " --tolerance " + toleranceText(opt->tolerance_mm);
         const std::string entry = tomlEntry(vowel, r, command);
         if (!opt->report.empty()) writeTextFileAtomically(opt->report, reportCsv(t, r));
         if (opt->output.empty())

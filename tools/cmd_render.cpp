@@ -25,7 +25,7 @@ namespace {
 struct RenderOptions {
     std::string score, wav = "out.wav", formants, areas, motion, textgrid, contours, forces;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
-    double rate = 1, fs_hz = 44100, frame_s = 0.005;
+    double rate = 1, fs_hz = 44100, frame_s = 0.005, tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
     uint64_t seed = 1;
     bool float_wav = false, no_noise = false, stats = false;
     double full_scale_pa = 0;
@@ -91,6 +91,7 @@ Runner addRenderCommand(CLI::App& app) {
         ->check(CLI::Range(0.001, 0.02));
     sub->add_option("--seed", opt->seed, "noise seed (renders are bit-identical for a seed)")->capture_default_str();
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
+    addToleranceOption(sub, opt->tolerance_mm);
     sub->add_option("--targets", opt->targets, "phoneme target table (TOML)")->capture_default_str();
     sub->add_option("--full-scale-pa", opt->full_scale_pa,
                     "calibrated WAV: this pressure (Pa at 1 m) is full scale (default: peak −1 dBFS)");
@@ -121,6 +122,7 @@ Runner addRenderCommand(CLI::App& app) {
         synth::SpeechSettings s;
         s.articulation.rate = opt->rate;
         s.simulation.frame_s = opt->frame_s;
+        s.simulation.tolerance_m = 1e-3 * opt->tolerance_mm;
         s.render.sample_rate_hz = opt->fs_hz;
         s.render.noise.seed = opt->seed;
         if (opt->no_noise) {
@@ -137,10 +139,10 @@ Runner addRenderCommand(CLI::App& app) {
         if (opt->stats) {
             const auto& st = sp.tongue_stats;
             std::fprintf(stderr,
-                         "render: %.3f s of audio; compute tongue %.3f s (%d steps, %d rejected, %d Newton iterations, "
-                         "%d factorisations), areas %.3f s, sound %.3f s, formants %.3f s\n",
-                         sp.sound.duration_s(), sp.tongue_s, st.steps, st.rejected, st.newton_iterations,
-                         st.factorizations, sp.areas_s, sp.sound_s, sp.formants_s);
+                         "render: %.3f s of audio; compute tongue %.3f s (IDA: %s), areas %.3f s, sound %.3f s, "
+                         "formants %.3f s\n",
+                         sp.sound.duration_s(), sp.tongue_s, biomech::statsLine(st).c_str(), sp.areas_s, sp.sound_s,
+                         sp.formants_s);
             std::fputs(biomech::peakForcesReport(sp.frames, model).c_str(), stderr);
         }
         // 4. Outputs, each written atomically.

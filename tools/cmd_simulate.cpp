@@ -22,6 +22,8 @@ namespace {
 struct SimulateOptions {
     std::string commands, motion, contours, model = biomech::defaultTongueModelPath();
     double frame_s = 0.005, max_duration_s = kDefaultMaxDuration_s;
+    double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
+    bool stats = false;
 };
 
 // COMMANDS.csv: header time_s,<muscle>,…; λ offsets in mm (negative = activation).
@@ -70,6 +72,8 @@ Runner addSimulateCommand(CLI::App& app) {
         ->check(CLI::Range(0.0001, 1.0));
     sub->add_option("--contours", opt->contours, "tongue surface contours, root → tip: time_s,point,x_mm,y_mm");
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
+    addToleranceOption(sub, opt->tolerance_mm);
+    sub->add_flag("--stats", opt->stats, "print the integrator's counters (SUNDIALS IDA) on standard error");
     sub->add_option("--max-duration", opt->max_duration_s, "latest command time accepted, s (refused before any work)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
@@ -83,6 +87,7 @@ Runner addSimulateCommand(CLI::App& app) {
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
         biomech::SimulationSettings settings;
         settings.frame_s = opt->frame_s;
+        settings.tolerance_m = 1e-3 * opt->tolerance_mm;
         biomech::TongueSimulation sim(model, settings);
         const MotorCommands commands = readCommands(opt->commands, sim.forces());
         const double t_end = commands.time_s.back();
@@ -93,6 +98,7 @@ Runner addSimulateCommand(CLI::App& app) {
             if (tty) std::fprintf(stderr, "\rsimulate: %3.0f %%", 100 * f);
         });
         if (tty) std::fprintf(stderr, "\n");
+        if (opt->stats) std::fprintf(stderr, "simulate: IDA: %s\n", biomech::statsLine(sim.stats()).c_str());
         const biomech::TongueSurface surf = biomech::findTongueSurface(model.mesh);
         const std::string motion = biomech::motionCsv(frames, surf, model.mesh);
         if (!opt->contours.empty()) writeTextFileAtomically(opt->contours, biomech::contoursCsv(frames, surf));

@@ -114,7 +114,7 @@ TEST(FemBody, PatchTestReproducesHomogeneousDeformation) {
         for (int n = 0; n < 9; ++n) x.segment<2>(2 * n) = F * body.mesh().nodes_m[n] + Eigen::Vector2d(0.003, 0.001);
         const Eigen::Vector2d exact = x.segment<2>(8);
         x.segment<2>(8) += Eigen::Vector2d(0.0015, -0.001);
-        const NewtonResult r = solveStatic(body, fixed, Vector::Zero(body.dofs()), x);
+        const StaticResult r = solveStatic(body, fixed, Vector::Zero(body.dofs()), x);
         ASSERT_TRUE(r.converged);
         EXPECT_LT((x.segment<2>(8) - exact).norm(), 1e-9);
     }
@@ -131,7 +131,7 @@ double tipDeflection(const Material& mat, double L, double h, int nx, int ny, do
         f_ext[2 * tip + 1] = -P / ny * ((j == 0 || j == ny) ? 0.5 : 1.0);  // uniform edge traction
     }
     Vector x = body.referencePositions();
-    NewtonSettings ns;
+    StaticSettings ns;
     ns.load_steps = 2;
     EXPECT_TRUE(solveStatic(body, fixed, f_ext, x, ns).converged);
     double dy = 0;

@@ -39,10 +39,12 @@ TEST(TongueForces, JacobianMatchesFiniteDifferences) {
     std::vector<double> lambda(forces.muscleNames().size());
     for (auto& l : lambda) l = -0.012 + 0.006 * u(rng);
     Vector f = Vector::Zero(n);
-    SparseMatrix Kx = P, Kv = P;
-    TongueForces::Report rep;
-    std::vector<TongueForces::RankOne> low_rank;
-    forces.add(x, v, lambda, f, &Kx, &Kv, &low_rank, nullptr, &rep);
+    TongueForces::Derivatives d{P, P, {}};
+    forces.add(x, v, lambda, f, d);
+    const TongueForces::Report rep = forces.report(x, v, lambda);
+    const SparseMatrix& Kx = d.dfdx;
+    const SparseMatrix& Kv = d.dfdv;
+    const std::vector<TongueForces::RankOne>& low_rank = d.low_rank;
     ASSERT_GT(rep.contact_force_n, 0) << "the test state should touch the wall";
     ASSERT_FALSE(low_rank.empty()) << "the test state should have active fibres";
     Eigen::MatrixXd Dx(Kx), Dv(Kv);  // sparse part + Σ −g·(∂F/∂x)ᵀ, −g·(∂F/∂v)ᵀ
@@ -61,10 +63,10 @@ TEST(TongueForces, JacobianMatchesFiniteDifferences) {
         xm[c] -= h;
         vp[c] += h;
         vm[c] -= h;
-        forces.add(xp, v, lambda, fp, nullptr, nullptr, nullptr, nullptr, nullptr);
-        forces.add(xm, v, lambda, fm, nullptr, nullptr, nullptr, nullptr, nullptr);
-        forces.add(x, vp, lambda, gp, nullptr, nullptr, nullptr, nullptr, nullptr);
-        forces.add(x, vm, lambda, gm, nullptr, nullptr, nullptr, nullptr, nullptr);
+        forces.add(xp, v, lambda, fp);
+        forces.add(xm, v, lambda, fm);
+        forces.add(x, vp, lambda, gp);
+        forces.add(x, vm, lambda, gm);
         worst_x = std::max(worst_x, (Dx.col(c) - (fp - fm) / (2 * h)).cwiseAbs().maxCoeff());
         worst_v = std::max(worst_v, (Dv.col(c) - (gp - gm) / (2 * h)).cwiseAbs().maxCoeff());
     }
@@ -95,7 +97,7 @@ TEST(TongueForces, FibreForceIsContinuousWhereANodeReachesTheInsertion) {
                 Vector x(2 * m.mesh.nodeCount()), v = Vector::Zero(2 * m.mesh.nodeCount()), f = Vector::Zero(x.size());
                 for (int k = 0; k < m.mesh.nodeCount(); ++k) x.segment<2>(2 * k) = m.mesh.nodes_m[k];
                 x.segment<2>(2 * node) = pts[last].fixed_m + Eigen::Vector2d(side ? 1e-6 : -1e-6, 0);
-                forces.add(x, v, lambda, f, nullptr, nullptr, nullptr, nullptr, nullptr);
+                forces.add(x, v, lambda, f);
                 ASSERT_TRUE(f.allFinite());
                 f_side[side] = f.segment<2>(2 * node);
             }
@@ -117,37 +119,29 @@ Motion simulate(const MotorCommands& c, double t_end) {
     return {sim.run(c, 0, t_end), findTongueSurface(model().mesh)};
 }
 
-// The Cholesky factor of the Newton matrix's symmetric part is an approximation inside modified
-// Newton only: on a movement into a velar closure and out to /a/ (contact, strong co-contraction)
-// it must stay as close to a tightly integrated reference (local error 2 µm, Newton 10 nm) as
-// J's own LU does. (Both differ from it by a few tenths of a mm at the fastest frames: the
-// default 0.1-mm local tolerance shifts such movements by a fraction of a millisecond.)
-TEST(TongueSimulation, SymmetricFactorisationIsAsAccurateAsLu) {
+// The default tolerance against 1/100 of it, on a movement into a velar closure and out to /a/
+// (GGP + STY press the velum with strong co-contraction, then HG + IL pull the tongue away):
+// every surface node within 0.1 mm at every frame.
+TEST(TongueSimulation, DefaultToleranceIsWithinATenthOfAMillimetreOfATightRun) {
     MotorCommands c;
     c.muscles = {"GGP", "STY", "HG", "IL"};
     c.time_s = {0, 0.08, 0.25, 0.33, 0.5};
     c.offset_m = {
         {0, 0, 0, 0}, {-0.015, -0.060, 0, 0}, {-0.015, -0.060, 0, 0}, {0, 0, -0.03, -0.033}, {0, 0, -0.03, -0.033}};
-    SimulationSettings lu_only, tight;
-    lu_only.symmetric_factorisation = false;
-    tight.tolerance_m = 2e-6;
-    tight.newton_tolerance_m = 1e-8;
+    SimulationSettings tight;
+    tight.tolerance_m = SimulationSettings{}.tolerance_m / 100;
     const auto fa = TongueSimulation(model(), SimulationSettings{}).run(c, 0, 0.5);
-    const auto fb = TongueSimulation(model(), lu_only).run(c, 0, 0.5);
     const auto fr = TongueSimulation(model(), tight).run(c, 0, 0.5);
     ASSERT_EQ(fa.size(), fr.size());
-    ASSERT_EQ(fb.size(), fr.size());
-    double err_llt = 0, err_lu = 0, contact = 0;
+    const TongueSurface surface = findTongueSurface(model().mesh);
+    double err = 0, contact = 0;
     for (size_t k = 0; k < fr.size(); ++k) {
         contact = std::max(contact, fr[k].contact_force_n);
-        for (int n = 0; n < model().mesh.nodeCount(); ++n) {
-            err_llt = std::max(err_llt, (fa[k].x[n] - fr[k].x[n]).norm());
-            err_lu = std::max(err_lu, (fb[k].x[n] - fr[k].x[n]).norm());
-        }
+        for (int n : surface.contour) err = std::max(err, (fa[k].x[n] - fr[k].x[n]).norm());
     }
     ASSERT_GT(contact, 0.5) << "the test movement should press the velum";
-    EXPECT_LE(err_llt, 1.5 * err_lu + 2e-5) << "largest node distance from the reference, m: Cholesky vs LU";
-    RecordProperty("error_um", std::to_string(err_llt * 1e6) + " (Cholesky) " + std::to_string(err_lu * 1e6) + " (LU)");
+    EXPECT_LT(err, 1e-4) << "largest surface node distance from the tight run, m";
+    RecordProperty("error_um", std::to_string(err * 1e6));
 }
 
 // Criterion 3: with no command, rest is an equilibrium (drift < 0.1 mm over 1 s).

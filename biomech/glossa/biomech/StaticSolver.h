@@ -1,5 +1,7 @@
-// Static equilibrium f_int(x) = f_ext by Newton's method with load stepping and a sparse LU
-// whose pattern is analysed once. Fixed degrees of freedom keep the positions they have in x.
+// Static equilibrium f_int(x) = f_ext of the elastic body by SUNDIALS' KINSOL (Newton with a
+// line search) with load stepping, its linear systems factorised by SuiteSparse's KLU
+// (sunlinsol_klu) on the tangent's pattern. Fixed degrees of freedom keep the positions they
+// have in x.
 #pragma once
 #include <vector>
 
@@ -7,24 +9,20 @@
 
 namespace glossa::biomech {
 
-struct NewtonSettings {
+struct StaticSettings {
     int load_steps = 1;
     int max_iterations = 30;
-    double tolerance = 1e-10;  // on |Δx|∞ relative to the body's size
+    double tolerance = 1e-10;  // Newton's last correction |Δx|∞, relative to the body's size
 };
 
-struct NewtonResult {
+struct StaticResult {
     bool converged = false;
-    int iterations = 0;
-    double correction = 0;  // last |Δx|∞, m
+    long iterations = 0;
     int inverted_element = -1;
 };
 
 // `fixed[d]` true: dof d is prescribed (its value in x). On return x holds the equilibrium.
-NewtonResult solveStatic(const FemBody& body, const std::vector<bool>& fixed, const Vector& f_ext, Vector& x,
-                         const NewtonSettings& settings = {});
-
-// Imposes fixed dofs on a linear system in place: row and column set to the identity.
-void applyDirichlet(SparseMatrix& K, Vector& rhs, const std::vector<bool>& fixed);
+StaticResult solveStatic(const FemBody& body, const std::vector<bool>& fixed, const Vector& f_ext, Vector& x,
+                         const StaticSettings& settings = {});
 
 }  // namespace glossa::biomech

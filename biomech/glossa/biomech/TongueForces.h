@@ -54,12 +54,13 @@ class TongueForces {
 public:
     TongueForces(const TongueModel& model, const ForceSettings& settings);
 
+    const ForceSettings& settings() const { return s_; }
     const std::vector<std::string>& muscleNames() const { return names_; }
     int muscleIndex(const std::string& name) const;  // -1 if unknown
     double restLength_m(int muscle) const { return longest_[muscle]; }
 
     // The part of ∂f/∂x, ∂f/∂v that couples a whole fibre: −g·dFdxᵀ and −g·dFdvᵀ with g = ∂l/∂x
-    // (rank one per active fibre), kept apart so the solver's pattern stays sparse (Woodbury).
+    // (rank one per active fibre), kept apart so that the sparse pattern holds only local couplings.
     struct RankOne {
         std::vector<int> dofs;
         Eigen::VectorXd g, dFdx, dFdv;
@@ -74,13 +75,25 @@ public:
     void patternEntries(std::vector<Eigen::Triplet<double>>& entries) const;
     void bindPattern(const SparseMatrix& pattern);
 
-    // Adds the forces at (x, v) for the muscle λ offsets (m, one per muscle) to f and their
-    // derivatives: the sparse part to dfdx, dfdv (matrices with the bound pattern) and the
-    // fibres' rank-one parts to low_rank (all three null, or all three given); sets the
-    // per-element stiffening factors; fills the report.
-    void add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
-             SparseMatrix* dfdx, SparseMatrix* dfdv, std::vector<RankOne>* low_rank, std::vector<double>* stiffening,
-             Report* report) const;
+    // ∂f/∂x and ∂f/∂v: the sparse part in matrices with the bound pattern, and the fibres'
+    // rank-one parts apart (∂f/∂x ∋ −g·dFdxᵀ, ∂f/∂v ∋ −g·dFdvᵀ).
+    struct Derivatives {
+        SparseMatrix dfdx, dfdv;
+        std::vector<RankOne> low_rank;
+    };
+    // Add the forces at (x, v) for the muscle λ offsets (m, one per muscle) to f and return each
+    // muscle's summed fibre tension (N); the second form also adds their sparse derivatives to
+    // d's matrices (which must have the bound pattern) and sets d's rank-one terms.
+    std::vector<double> add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m,
+                            Vector& f) const;
+    std::vector<double> add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
+                            Derivatives& d) const;
+    // The per-element stiffening factors of the active muscle regions for the muscle tensions.
+    std::vector<double> stiffening(const std::vector<double>& tension_n) const;
+    // Contact and muscle forces at (x, v), for frames and reports.
+    Report report(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m) const;
+    // The distinct dofs of every fibre: the blocks its rank-one term may fill.
+    std::vector<std::vector<int>> fiberDofs() const;
 
 private:
     struct Point {  // p = Σ w_k·x[node_k] + fixed
@@ -103,6 +116,9 @@ private:
         std::vector<std::vector<Term>> segment_terms;  // per segment: its nodes' weights
         std::vector<std::vector<int>> segment_slot;    // per segment: their pairs in the bound pattern
     };
+    // The one evaluation behind the public calls; d, tension and report may be null.
+    void evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
+                  Derivatives* d, std::vector<double>* tension, Report* report) const;
     Eigen::Vector2d position(const Point& p, const Vector& x) const;
     double smoothedLength(const FiberData& fd, const Vector& x) const;
     void addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
@@ -119,7 +135,8 @@ private:
     std::vector<std::vector<int>> muscle_elements_;
     std::vector<int> surface_nodes_;
     std::vector<Eigen::Vector2d> hyoid_rest_;
-    std::vector<int> node_slot_;  // per node: slots of its 2×2 diagonal block (xx, xy, yx, yy)
+    Eigen::Index bound_nonzeros_ = -1;  // of the bound pattern
+    std::vector<int> node_slot_;        // per node: slots of its 2×2 diagonal block (xx, xy, yx, yy)
 };
 
 }  // namespace glossa::biomech

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "glossa/biomech/TongueSimulation.h"
+
 namespace glossa::synth {
 
 struct Expectation {
@@ -66,9 +68,10 @@ namespace glossa::synth {
 
 // Renders the case's score (read and checked against the targets by the caller: the default
 // pipeline, the case's rate) and measures every expectation. A failed simulation is a
-// SimulationError.
+// SimulationError. `tolerance_m`: the tongue integrator's (SimulationSettings::tolerance_m).
 std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
-                                      const scores::TargetTable& targets, const biomech::TongueModel& model);
+                                      const scores::TargetTable& targets, const biomech::TongueModel& model,
+                                      double tolerance_m = biomech::SimulationSettings{}.tolerance_m);
 
 // JUnit XML (one testsuite, one testcase per expectation) for CI dashboards.
 std::string formatJUnit(const std::string& suite_name, const std::vector<CheckResult>& results);

@@ -26,7 +26,8 @@ struct ClosureFitSettings {
     double penalty_weight = 10;       // W
     int max_evaluations = 300;
     double ramp_s = 0.1, hold_s = 0.35;
-    void validate() const;  // throws std::invalid_argument
+    double tolerance_m = biomech::SimulationSettings{}.tolerance_m;  // the tongue integrator's
+    void validate() const;                                           // throws std::invalid_argument
 };
 
 // What a held posture does at the velum.

@@ -14,6 +14,7 @@
 
 #include "glossa/acoustics/AreaFunction_to_Formants.h"
 #include "glossa/biomech/TongueModel.h"
+#include "glossa/biomech/TongueSimulation.h"
 #include "glossa/scores/PhonemeTargets.h"
 
 namespace glossa::synth {
@@ -25,7 +26,8 @@ struct VowelFitSettings {
     double effort_weight = 0.001;  // w
     int max_evaluations = 200;
     double ramp_s = 0.1, hold_s = 0.35;
-    void validate() const;  // throws std::invalid_argument
+    double tolerance_m = biomech::SimulationSettings{}.tolerance_m;  // the tongue integrator's
+    void validate() const;                                           // throws std::invalid_argument
 };
 
 struct VowelFit {
