@@ -14,9 +14,10 @@ jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGLOSSA_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure -j"$jobs")
-# The long simulations (muscles, fits, Praat comparisons of renders, the regression suite) are
-# compiler-independent physics already checked above; the other passes leave them out.
-long="PraatAgreement|TongueMuscles|AgainstPraat|KnownVowels|VowelFit|KvkPraat|FrenchVowels|RateStudyPraat|regression_suite|MuscleForces"
+# The long simulations (muscles, the integrator against a tight run, fits, Praat comparisons of
+# renders, the regression suite) are compiler-independent physics already checked above; the
+# other passes leave them out.
+long="PraatAgreement|TongueMuscles|TongueIntegrator|AgainstPraat|KnownVowels|VowelFit|KvkPraat|FrenchVowels|RateStudyPraat|regression_suite|MuscleForces"
 if [ "${GLOSSA_SKIP_CLANG:-0}" != 1 ]; then
   cmake -S . -B build-clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release -DGLOSSA_WERROR=ON \
         -DGLOSSA_BUILD_BENCHMARKS=OFF >/dev/null
