@@ -134,6 +134,22 @@ void errorHandler(int, const char*, const char* function, char* msg, void* user)
     static_cast<Problem*>(user)->message = std::string(function) + ": " + msg;
 }
 
+void check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string("SUNDIALS: ") + what + " failed");
+}
+
+// IDA's options, callbacks and linear solver (owned by the caller).
+void configure(void* mem, const SimulationSettings& s, Problem& p, SUNLinearSolver ls, SUNMatrix a) {
+    check(IDASetUserData(mem, &p), "IDASetUserData");
+    check(IDASetErrHandlerFn(mem, errorHandler, &p), "IDASetErrHandlerFn");
+    check(IDASetMaxStep(mem, s.max_step_s), "IDASetMaxStep");
+    check(IDASetMinStep(mem, s.min_step_s), "IDASetMinStep");
+    check(IDASetMaxOrd(mem, s.max_order), "IDASetMaxOrd");
+    check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps");
+    check(IDASetLinearSolver(mem, ls, a), "IDASetLinearSolver");
+    check(IDASetJacFn(mem, jacobianFn), "IDASetJacFn");
+}
+
 }  // namespace
 
 void SimulationSettings::validate() const {
@@ -158,12 +174,6 @@ TongueSimulation::TongueSimulation(const TongueModel& model, const SimulationSet
     : s_((settings.validate(), settings)),
       dynamics_(model, settings.forces, settings.tissue_damping, settings.lagged_coefficients) {}
 
-namespace {
-void check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(std::string("SUNDIALS: ") + what + " failed");
-}
-}  // namespace
-
 std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, double t0, double t1,
                                                const std::function<void(double)>& progress) {
     const int n = dynamics_.unknowns();
@@ -186,16 +196,9 @@ std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, do
     void* mem = ida.get();
     check(IDAInit(mem, residualFn, t0, y.get(), yp.get()), "IDAInit");
     check(IDASVtolerances(mem, 0.0, atol.get()), "IDASVtolerances");
-    check(IDASetUserData(mem, &p), "IDASetUserData");
-    check(IDASetErrHandlerFn(mem, errorHandler, &p), "IDASetErrHandlerFn");
-    check(IDASetMaxStep(mem, s_.max_step_s), "IDASetMaxStep");
-    check(IDASetMinStep(mem, s_.min_step_s), "IDASetMinStep");
-    check(IDASetMaxOrd(mem, s_.max_order), "IDASetMaxOrd");
-    check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps");
     Matrix a = operatorMatrix(ctx);
     LinearSolver ls = reducedSolver(ctx, p);
-    check(IDASetLinearSolver(mem, ls.get(), a.get()), "IDASetLinearSolver");
-    check(IDASetJacFn(mem, jacobianFn), "IDASetJacFn");
+    configure(mem, s_, p, ls.get(), a.get());
 
     // IDA stops on the commands' breakpoints (the corners of the λ ramps, where a BDF
     // interpolant through the corner would reject steps) and on t1.
