@@ -23,10 +23,16 @@ namespace {
 struct FitOptions {
     std::string vowel, start, muscles, output, report;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
-    double f1 = 0, f2 = 0, f3 = 0, effort = 0.001;
+    double f1 = 0, f2 = 0, f3 = 0, effort = 0.001, tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
     int max_evaluations = 200;
     bool no_lips = false, closure = false;
 };
+
+std::string toleranceText(double mm) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", mm);
+    return buf;
+}
 
 std::string closureReportCsv(const synth::ClosureFit& r, const biomech::TongueModel& model) {
     std::ostringstream o;
@@ -89,6 +95,7 @@ int runClosureFit(const FitOptions& opt) {
     synth::ClosureFitSettings s;
     if (!opt.muscles.empty()) s.muscles = muscleList(opt.muscles, model);
     s.max_evaluations = opt.max_evaluations == FitOptions{}.max_evaluations ? s.max_evaluations : opt.max_evaluations;
+    s.tolerance_m = 1e-3 * opt.tolerance_mm;
     const bool tty = ::isatty(2);
     const synth::ClosureFit r = synth::fitClosure(table.at(from), model, s, [&](int n, double cost) {
         if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
@@ -99,6 +106,7 @@ int runClosureFit(const FitOptions& opt) {
     if (!opt.muscles.empty()) command += " --muscles " + opt.muscles;
     if (s.max_evaluations != synth::ClosureFitSettings{}.max_evaluations)
         command += " --max-evaluations " + std::to_string(s.max_evaluations);
+    if (opt.tolerance_mm != FitOptions{}.tolerance_mm) command += " --tolerance " + toleranceText(opt.tolerance_mm);
     // The stop's lips, glottis and aspiration from the start entry (/k/'s when it starts from a vowel).
     const scores::PhonemeTarget& start = table.at(from).stop ? table.at(from) : table.at("k");
     scores::PhonemeTarget target = r.target;
@@ -171,6 +179,7 @@ Runner addFitCommand(CLI::App& app) {
         s.effort_weight = opt->effort;
         s.max_evaluations = opt->max_evaluations;
         s.fit_lips = !opt->no_lips;
+        s.tolerance_m = 1e-3 * opt->tolerance_mm;
         const std::array<double, 3> t{opt->f1, opt->f2, opt->f3};
         const bool tty = ::isatty(2);
         const synth::VowelFit r = synth::fitVowel(t, table.at(from), model, s, [&](int n, double cost) {
@@ -188,6 +197,8 @@ Runner addFitCommand(CLI::App& app) {
         if (s.max_evaluations != synth::VowelFitSettings{}.max_evaluations)
             command += " --max-evaluations " + std::to_string(s.max_evaluations);
         if (opt->no_lips) command += " --no-lips";
+        if (opt->tolerance_mm != FitOptions{}.tolerance_mm)
+            command += " --tolerance " + toleranceText(opt->tolerance_mm);
         scores::PhonemeTarget target = r.target;
         char result[120];
         std::snprintf(result, sizeof result, " → %.0f/%.0f/%.0f Hz, effort %.3f", r.formants[0].frequency_hz,
