@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -83,7 +84,12 @@ SF_VIRTUAL_IO memoryIo() {
 Waveform readSoundFile(const std::string& path) {
     SF_INFO info{};
     SndfilePtr f(sf_open(path.c_str(), SFM_READ, &info));
-    if (!f) throw InputError(path, 0, std::string("cannot read as sound: ") + sf_strerror(nullptr));
+    if (!f) {
+        const std::string problem = std::string("cannot read as sound: ") + sf_strerror(nullptr);
+        // A file that opens is not a sound; one that does not open is not there (or not ours).
+        if (!std::ifstream(path, std::ios::binary)) throw FileAccessError(path, problem);
+        throw InputError(path, 0, problem);
+    }
     return readOpenSound(f.get(), info, path);
 }
 

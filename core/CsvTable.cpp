@@ -52,12 +52,12 @@ bool parseFiniteDouble(std::string_view s, double& value) {
 
 std::string readTextFile(const std::string& path) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file");
+    if (std::filesystem::is_directory(path, ec)) throw FileAccessError(path, "is a directory, not a file");
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, std::string("cannot open file (") + std::strerror(errno) + ")");
+    if (!in) throw FileAccessError(path, std::string("cannot open file (") + std::strerror(errno) + ")");
     std::ostringstream ss;
     ss << in.rdbuf();
-    if (in.bad()) throw InputError(path, 0, "read error");
+    if (in.bad()) throw FileAccessError(path, "read error");
     return ss.str();
 }
 

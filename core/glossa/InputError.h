@@ -21,6 +21,14 @@ private:
     int line_;
 };
 
+// An input file that cannot be opened or read at all (missing, a directory, no permission): an
+// InputError at line 0 for the program (exit 2, same message), told apart so that the Python
+// module can raise OSError for it (the other input errors are ValueError).
+class FileAccessError : public InputError {
+public:
+    FileAccessError(std::string file, const std::string& problem) : InputError(std::move(file), 0, problem) {}
+};
+
 // A simulation that cannot go on (diverged, inverted element, NaN); names time and place.
 class SimulationError : public std::runtime_error {
 public:
