@@ -29,7 +29,11 @@ void finishFrame(const CsvTable& t, AreaFunctionSequence& seq, AreaFunction& fra
 }  // namespace
 
 AreaFunctionSequence parseAreaFunctionText(const std::string& text, const std::string& name) {
-    CsvTable t = parseCsvTable(text, name);
+    return areaFunctionSequence(parseCsvTable(text, name));
+}
+
+AreaFunctionSequence areaFunctionSequence(const CsvTable& t) {
+    const std::string& name = t.file;
     const bool timed = t.column("time_s") >= 0;
     if (timed)
         requireHeader(t, {"time_s", "length_cm", "area_cm2"});

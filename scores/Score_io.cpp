@@ -45,6 +45,14 @@ double number(const std::string& field, const std::string& file, int line, const
     return v;
 }
 
+// A pitch point after those of `s`: non-negative time, 40..800 Hz, increasing.
+void checkPitchPoint(const Score& s, const PitchPoint& p) {
+    if (p.time_s < 0) throw InputError(s.file, p.line, "negative time");
+    if (!(p.f0_hz >= 40 && p.f0_hz <= 800)) throw InputError(s.file, p.line, "F0 must be within 40..800 Hz");
+    if (!s.pitch.empty() && p.time_s <= s.pitch.back().time_s)
+        throw InputError(s.file, p.line, "pitch times must increase");
+}
+
 Score parseText(const std::string& text, const std::string& name) {
     Score s;
     s.file = name;
@@ -60,10 +68,7 @@ Score parseText(const std::string& text, const std::string& name) {
         if (f[0] == "f0") {
             if (f.size() != 3) throw InputError(name, line, "expected `f0 TIME_S HZ`");
             const PitchPoint p{number(f[1], name, line, "time"), number(f[2], name, line, "F0"), line};
-            if (p.time_s < 0) throw InputError(name, line, "negative time");
-            if (!(p.f0_hz >= 40 && p.f0_hz <= 800)) throw InputError(name, line, "F0 must be within 40..800 Hz");
-            if (!s.pitch.empty() && p.time_s <= s.pitch.back().time_s)
-                throw InputError(name, line, "pitch times must increase");
+            checkPitchPoint(s, p);
             s.pitch.push_back(p);
             continue;
         }
@@ -126,6 +131,24 @@ Score parseScore(const std::string& text, const std::string& name) {
 }
 
 Score readScore(const std::string& path) { return parseScore(readTextFile(path), path); }
+
+Score scoreFromSegments(const std::vector<Segment>& segments, const std::vector<PitchPoint>& pitch,
+                        const std::string& name) {
+    Score s;
+    s.file = name;
+    for (Segment g : segments) {
+        const std::string written = g.phoneme;
+        g.phoneme = canonicalPhoneme(written);
+        if (g.phoneme.empty()) throw InputError(name, g.line, "unknown phoneme '" + written + "'");
+        s.segments.push_back(g);
+    }
+    for (const PitchPoint& p : pitch) {
+        checkPitchPoint(s, p);
+        s.pitch.push_back(p);
+    }
+    validate(s);
+    return s;
+}
 
 std::string ipaPhoneme(const std::string& x) {
     static const std::map<std::string, std::string> table = {{"E", "ɛ"}, {"O", "ɔ"}, {"2", "ø"},

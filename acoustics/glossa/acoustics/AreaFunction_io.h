@@ -5,6 +5,7 @@
 #pragma once
 #include <string>
 
+#include "glossa/CsvTable.h"
 #include "glossa/acoustics/AreaFunction.h"
 
 namespace glossa::acoustics {
@@ -13,6 +14,9 @@ namespace glossa::acoustics {
 AreaFunctionSequence readAreaFunctionFile(const std::string& path);
 // Same, from text in memory (`name` appears in messages).
 AreaFunctionSequence parseAreaFunctionText(const std::string& text, const std::string& name);
+// Same, from a table already read (or built from an array: Python's `glossa.AreaFunction`): the
+// one place where rows become shapes, cm → m and cm² → m², with every check.
+AreaFunctionSequence areaFunctionSequence(const CsvTable& table);
 // Reads a file that must hold a single shape (or a one-frame sequence).
 AreaFunction readAreaFunction(const std::string& path);
 

@@ -37,6 +37,10 @@ std::string canonicalPhoneme(const std::string& written);
 // Every problem is an InputError at FILE:LINE.
 Score readScore(const std::string& path);
 Score parseScore(const std::string& text, const std::string& name);
+// A score from segments and pitch points given as values (phonemes as written, IPA or X-SAMPA;
+// `line` = the item's place for messages), with the readers' checks: NAME:LINE errors.
+Score scoreFromSegments(const std::vector<Segment>& segments, const std::vector<PitchPoint>& pitch,
+                        const std::string& name);
 
 }  // namespace glossa::scores
 
