@@ -2,12 +2,28 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "glossa/PiecewiseLinear.h"
 #include "glossa/synth/VocalTract.h"
 
 namespace glossa::synth {
+
+namespace {
+
+// Mean square of the sound within ±12.5 ms of t, dB re (20 µPa)²; −∞ when silent.
+double intensityDb(const acoustics::Waveform& w, double t) {
+    const long c = std::lround(t * w.sample_rate_hz), h = std::lround(0.0125 * w.sample_rate_hz);
+    double sum = 0;
+    long n = 0;
+    for (long i = std::max(0L, c - h); i < std::min<long>(static_cast<long>(w.samples.size()), c + h); ++i, ++n)
+        sum += w.samples[i] * w.samples[i];
+    return (n == 0 || sum == 0) ? -std::numeric_limits<double>::infinity() : 10 * std::log10(sum / n / 4e-10);
+}
+
+}  // namespace
 
 void SpeechSettings::validate() const {
     articulation.validate();
@@ -78,6 +94,23 @@ Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targ
         }
     sp.formants_s = lap();
     return sp;
+}
+
+acoustics::FormantTrack exactFormantTrack(const Speech& sp, const SpeechSettings& s) {
+    acoustics::FormantTrack tr;
+    tr.max_formants = s.formant_search.max_formants;
+    tr.xmin_s = 0;
+    tr.xmax_s = sp.sound.duration_s();
+    tr.dx_s = s.simulation.frame_s;
+    tr.x1_s = sp.areas.time_s.front();
+    for (size_t k = 0; k < sp.areas.frames.size(); ++k) {
+        acoustics::FormantFrame f;
+        f.time_s = sp.areas.time_s[k];
+        f.intensity_db = intensityDb(sp.sound, f.time_s);
+        if (sp.areas.frames[k].minArea_m2() >= acoustics::kOcclusionArea_m2) f.formants = sp.formants[k];
+        tr.frames.push_back(f);
+    }
+    return tr;
 }
 
 }  // namespace glossa::synth

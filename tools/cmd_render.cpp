@@ -1,9 +1,7 @@
 // glossa render SCORE [-o OUT.wav] [--formants F.csv] [--areas A.csv] [--motion M.csv]
 //                     [--textgrid T.TextGrid] [--rate R] [--fs HZ]
 // The main job: a phoneme score → λ commands → FEM tongue → area functions → sound (Score_to_Speech).
-#include <cmath>
 #include <cstdio>
-#include <limits>
 #include <memory>
 
 #include "Commands.h"
@@ -31,35 +29,6 @@ struct RenderOptions {
     double full_scale_pa = 0;
     double max_duration_s = kDefaultMaxDuration_s, progress_s = kDefaultProgressInterval_s;
 };
-
-// Mean square of the sound within ±12.5 ms of t, dB re (20 µPa)²; −∞ when silent.
-double intensityDb(const acoustics::Waveform& w, double t) {
-    const long c = std::lround(t * w.sample_rate_hz), h = std::lround(0.0125 * w.sample_rate_hz);
-    double sum = 0;
-    long n = 0;
-    for (long i = std::max(0L, c - h); i < std::min<long>(static_cast<long>(w.samples.size()), c + h); ++i, ++n)
-        sum += w.samples[i] * w.samples[i];
-    return (n == 0 || sum == 0) ? -std::numeric_limits<double>::infinity() : 10 * std::log10(sum / n / 4e-10);
-}
-
-// The exact formants of each frame as a track (`glossa formants`'s columns); a closed tract
-// (an area below the occlusion threshold) has no formants in that frame.
-acoustics::FormantTrack formantTrack(const synth::Speech& sp, const synth::SpeechSettings& s) {
-    acoustics::FormantTrack tr;
-    tr.max_formants = s.formant_search.max_formants;
-    tr.xmin_s = 0;
-    tr.xmax_s = sp.sound.duration_s();
-    tr.dx_s = s.simulation.frame_s;
-    tr.x1_s = sp.areas.time_s.front();
-    for (size_t k = 0; k < sp.areas.frames.size(); ++k) {
-        acoustics::FormantFrame f;
-        f.time_s = sp.areas.time_s[k];
-        f.intensity_db = intensityDb(sp.sound, f.time_s);
-        if (sp.areas.frames[k].minArea_m2() >= acoustics::kOcclusionArea_m2) f.formants = sp.formants[k];
-        tr.frames.push_back(f);
-    }
-    return tr;
-}
 
 }  // namespace
 
@@ -149,7 +118,7 @@ Runner addRenderCommand(CLI::App& app) {
         acoustics::writeWav(opt->wav, sp.sound, scaling,
                             opt->float_wav ? acoustics::SampleFormat::float32 : acoustics::SampleFormat::pcm16);
         if (!opt->formants.empty())
-            writeTextFileAtomically(opt->formants, acoustics::formatFormantTrackCsv(formantTrack(sp, s)));
+            writeTextFileAtomically(opt->formants, acoustics::formatFormantTrackCsv(synth::exactFormantTrack(sp, s)));
         if (!opt->areas.empty()) writeTextFileAtomically(opt->areas, acoustics::formatAreaFunctionSequence(sp.areas));
         const biomech::TongueSurface surf = biomech::findTongueSurface(model.mesh);
         if (!opt->motion.empty()) writeTextFileAtomically(opt->motion, biomech::motionCsv(sp.frames, surf, model.mesh));

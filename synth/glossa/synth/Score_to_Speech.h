@@ -13,6 +13,7 @@
 
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/acoustics/AreaFunction_to_Formants.h"
+#include "glossa/acoustics/FormantTrack.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/scores/Score_to_Articulation.h"
 
@@ -44,5 +45,10 @@ acoustics::SourceControls sourceControls(const scores::Articulation& a);
 // Throws SimulationError (naming the time) when the tongue or the waveguide fails.
 Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targets, const biomech::TongueModel& model,
                      const SpeechSettings& settings, const std::function<void(const char*, double)>& progress = {});
+
+// The exact formants of each frame (step 5) as a track with `glossa formants`'s columns: the
+// frame times, the intensity of the sound within ±12.5 ms (dB re (20 µPa)²), no formants where
+// the tract is closed (an area below the occlusion threshold). `glossa render --formants`.
+acoustics::FormantTrack exactFormantTrack(const Speech& speech, const SpeechSettings& settings);
 
 }  // namespace glossa::synth
