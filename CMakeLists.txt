@@ -34,6 +34,24 @@ if(GLOSSA_FUZZ)
   target_link_options(glossa_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The Python module `glossa` (tools/python): required, so that its tests fail rather than skip.
+# Not in the sanitizer and fuzz builds: an extension loaded by an uninstrumented interpreter
+# needs the ASan runtime preloaded (LD_PRELOAD) and reports the interpreter's own leaks; the
+# C++ underneath is the same code those builds check through the program and the unit tests.
+option(GLOSSA_PYTHON "Build the Python module glossa (pybind11, Debian's /usr/bin/python3)" ON)
+if(GLOSSA_SANITIZE OR GLOSSA_FUZZ)
+  set(GLOSSA_PYTHON OFF)
+endif()
+if(GLOSSA_PYTHON)
+  # The static libraries are linked into a shared module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
@@ -51,6 +69,9 @@ add_subdirectory(scores)
 add_subdirectory(biomech)
 add_subdirectory(synth)
 add_subdirectory(tools)
+if(GLOSSA_PYTHON)
+  add_subdirectory(tools/python)
+endif()
 
 if(GLOSSA_FUZZ)
   add_subdirectory(tests/fuzz)
