@@ -75,3 +75,15 @@ if(GLOSSA_BUILD_BENCHMARKS)
   target_link_libraries(probe_closure PRIVATE glossa_synth glossa_warnings)
 endif()
 target_sources(test_scores PRIVATE scores/test_textgrid_short.cpp scores/test_score_fuzzed.cpp)
+
+# The Python module (tools/python) against the program, with Debian's /usr/bin/python3; and the
+# Python example, which renders /kak/ and plots its formant track into a PNG.
+if(GLOSSA_PYTHON)
+  set(python_env "PYTHONPATH=$<TARGET_FILE_DIR:glossa_python>" "GLOSSA_PROGRAM=$<TARGET_FILE:glossa>")
+  add_test(NAME python_module COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_python.py)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
+  add_test(NAME python_example_kak
+           COMMAND bash -c "cd \"$1\" && rm -f kak.png && ${Python_EXECUTABLE} \"$0\" kak.png >kak.out && cat kak.out && grep -qE '^F1 of /a/: [0-9]+ Hz exact, [0-9]+ Hz from the sound$' kak.out && head -c 8 kak.png | od -c | grep -q 'P   N   G'"
+                   ${CMAKE_SOURCE_DIR}/tools/examples/kak.py ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_example_kak PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 300)
+endif()
