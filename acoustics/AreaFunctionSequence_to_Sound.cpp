@@ -79,10 +79,13 @@ public:
         shape_.resize(n_);
     }
 
-    void run(double start_s, double end_s) {
+    // progress(fraction) every kReportBlocks control periods (10 ms of sound by default).
+    void run(double start_s, double end_s, const std::function<void(double)>& progress) {
+        constexpr long kReportBlocks = 20;
         double t = start_s;
         setShapeAt(t, 0);
-        while (t < end_s + 4 * dt()) {  // a little past the end, for the output interpolation
+        for (long blocks = 0; t < end_s + 4 * dt(); ++blocks) {  // a little past the end, for the output interpolation
+            if (progress && blocks % kReportBlocks == 0) progress(std::min(1.0, (t - start_s) / (end_s - start_s)));
             const int block = std::max(1, static_cast<int>(std::lround(s_.control_period_s / dt())));
             src_.at(t, f0_hz_, voicing_, aspiration_);
             burst_.control(constriction_.occluded(), t, constriction_.section(), n_);
@@ -184,13 +187,13 @@ Waveform Renderer::resampleTo(double start_s, double end_s) const {
 }  // namespace
 
 Waveform renderSound(const AreaFunctionSequence& tract, const SourceControls& source, double start_s, double end_s,
-                     const RenderSettings& settings) {
+                     const RenderSettings& settings, const std::function<void(double)>& progress) {
     settings.validate();
     if (tract.empty()) throw std::invalid_argument("renderSound: no area function");
     if (source.time_s.empty()) throw std::invalid_argument("renderSound: no source controls");
     if (!(end_s > start_s)) throw std::invalid_argument("renderSound: end must follow start");
     Renderer r(tract, source, settings);
-    r.run(start_s, end_s);
+    r.run(start_s, end_s, progress);
     return r.resampleTo(start_s, end_s);
 }
 

@@ -80,7 +80,8 @@ std::vector<double> gaussianWindow(long n) {
 
 }  // namespace
 
-FormantTrack soundToFormants(const Waveform& sound, const FormantAnalysis& an) {
+FormantTrack soundToFormants(const Waveform& sound, const FormantAnalysis& an,
+                             const std::function<void(double)>& progress) {
     an.validate();
     if (sound.samples.empty()) throw std::invalid_argument("the sound has no samples");
     GridSound g = resampleForAnalysis(sound, an.ceiling_hz);
@@ -122,6 +123,7 @@ FormantTrack soundToFormants(const Waveform& sound, const FormantAnalysis& an) {
     BurgWorkspace work;
     std::vector<std::complex<double>> roots;
     for (long f = 0; f < n_frames; ++f) {
+        if (progress && f % 100 == 0) progress(static_cast<double>(f) / n_frames);
         FormantFrame& fr = track.frames[f];
         fr.time_s = t1 + f * dt;
         const long left = static_cast<long>(std::floor((fr.time_s - g.x1) / g.dx));  // 0-based low index

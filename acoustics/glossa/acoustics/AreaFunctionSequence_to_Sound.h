@@ -20,6 +20,7 @@
 // falls inside a section this moves the formants by up to ≈ 0.5 %/K for a 7:1 step (first order
 // in the section length), hence the default K = 2.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "glossa/acoustics/AreaFunction.h"
@@ -47,8 +48,9 @@ struct RenderSettings {
 };
 
 // Radiated pressure (Pa at 1 m) from start_s to end_s. Throws SimulationError (naming the time)
-// if the waveguide produces a non-finite value.
+// if the waveguide produces a non-finite value. progress(fraction) is called every 10 ms of
+// sound (an exception thrown from it stops the render).
 Waveform renderSound(const AreaFunctionSequence& tract, const SourceControls& source, double start_s, double end_s,
-                     const RenderSettings& settings);
+                     const RenderSettings& settings, const std::function<void(double)>& progress = {});
 
 }  // namespace glossa::acoustics

@@ -8,6 +8,8 @@
 //  5. roots reflected into the unit circle; for Im z ≥ 0: F = |arg z|·f_N/π,
 //     B = −ln|z|²·f_N/π, kept if 50 Hz ≤ F ≤ f_N − 50 Hz; sorted by frequency.
 #pragma once
+#include <functional>
+
 #include "glossa/acoustics/FormantTrack.h"
 #include "glossa/acoustics/Waveform.h"
 
@@ -23,6 +25,8 @@ struct FormantAnalysis {
 };
 
 // Throws std::invalid_argument when the sound is empty or shorter than the LPC order needs.
-FormantTrack soundToFormants(const Waveform& sound, const FormantAnalysis& analysis = {});
+// progress(fraction) every 100 frames (an exception thrown from it stops the analysis).
+FormantTrack soundToFormants(const Waveform& sound, const FormantAnalysis& analysis = {},
+                             const std::function<void(double)>& progress = {});
 
 }  // namespace glossa::acoustics
