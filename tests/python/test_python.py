@@ -6,7 +6,6 @@ built module and GLOSSA_PROGRAM the program."""
 import os
 import signal
 import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -238,20 +237,28 @@ class Errors(unittest.TestCase):
 
 
 class Interrupt(unittest.TestCase):
-    def test_ctrl_c_stops_a_render(self):
-        code = ("import glossa, sys\n"
-                "try:\n"
-                f"    glossa.render({os.path.join(SOURCE, 'scores', 'examples', 'longer.score')!r},\n"
-                "                  progress=lambda stage, f: print('started', flush=True))\n"
-                "except KeyboardInterrupt:\n"
-                "    print('interrupted', flush=True)\n")
-        p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
-        self.assertEqual(p.stdout.readline().strip(), "started")
+    """Ctrl-C (SIGINT, sent 0.3 s into a call that takes seconds) stops the call within moments."""
+
+    def interrupted_within(self, call):
+        timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
         t0 = time.monotonic()
-        p.send_signal(signal.SIGINT)
-        out = p.communicate(timeout=60)[0]
-        self.assertIn("interrupted", out)
-        self.assertLess(time.monotonic() - t0, 2.0)
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):
+            call()
+        timer.join()
+        return time.monotonic() - t0
+
+    def test_ctrl_c_stops_long_calls(self):
+        # Each call takes 3–6 s uninterrupted (a loaded 2-core machine); if the signal were only
+        # seen when it returns, the KeyboardInterrupt would come that late.
+        segments = [(0.0, 0.1, "_")] + [(0.1 + 0.32 * i + d0, 0.1 + 0.32 * i + d1, p)
+                                         for i in range(20) for d0, d1, p in ((0, 0.1, "k"), (0.1, 0.32, "a"))]
+        noise = np.random.default_rng(1).standard_normal(16000 * 300)
+        for what, call in (("render (tongue)", lambda: glossa.render(segments)),
+                           ("tube (waveguide)", lambda: glossa.tube(os.path.join(EXAMPLES, "two_tube_a.csv"),
+                                                                    duration=30)),
+                           ("formants", lambda: glossa.formants(noise, 16000))):
+            self.assertLess(self.interrupted_within(call), 1.5, what)
 
 
 class Model(unittest.TestCase):
@@ -285,6 +292,20 @@ class Fit(unittest.TestCase):
         with self.assertRaises(ValueError) as c:
             glossa.fit("k", F1=700, F2=1250, F3=2600)
         self.assertEqual(str(c.exception), "VOWEL:0: 'k' is not a vowel")
+
+
+class Check(unittest.TestCase):
+    def test_suite_as_the_program(self):
+        suite = tmp("suite.toml", f'[[case]]\nname = "kak"\nscore = {KAK!r}\n'
+                    '  [[case.expect]]\n  segment = "a"\n  F1_hz = [550, 800]\n  source = "area"\n'
+                    '  [[case.expect]]\n  segment = "a"\n  F2_hz = [2000, 2500]\n  source = "audio"\n'
+                    '  [[case.expect]]\n  segment = "k"\n  closure = false\n')
+        out, _ = run("check", suite, expect=1)  # F2 of /a/ is not 2000-2500 Hz
+        results = glossa.check(suite)
+        self.assertEqual([r.line for r in results], out.strip().split("\n")[:-1])
+        self.assertEqual([r.passed for r in results], [True, False, True])
+        with self.assertRaises(OSError):
+            glossa.check(tmp("no_suite.toml"))
 
 
 if __name__ == "__main__":

@@ -44,7 +44,7 @@ for s0, s1, ph in r.segments:
 ax_f.set_ylim(0, 4000)
 ax_f.set_xlabel("time (s)")
 ax_f.set_ylabel("frequency (Hz)")
-ax_f.legend(ncol=3, fontsize=7, loc="upper right")
+ax_f.legend(ncol=3, fontsize=7, loc="center right")
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print(f"wrote {png}")

@@ -70,7 +70,10 @@ Waveform tube(py::object areas, double f0_hz, double duration_s, double fs_hz, d
     const double end = seq.frames.size() > 1 ? seq.endTime_s() : start + duration_s;
     requireDuration(pathOf(areas).empty() ? "areas" : pathOf(areas), 0, end - start, kDefaultMaxDuration_s,
                     "the sequence");
-    return withoutGil([&] { return renderSound(seq, SourceControls::constant(f0_hz), start, end, rs); });
+    const PythonProgress report{py::none()};
+    return withoutGil([&] {
+        return renderSound(seq, SourceControls::constant(f0_hz), start, end, rs, [&](double f) { report("sound", f); });
+    });
 }
 
 FormantTrack formants(py::object sound, py::object fs, double ceiling_hz, double step_s, double window_s,
@@ -83,7 +86,8 @@ FormantTrack formants(py::object sound, py::object fs, double ceiling_hz, double
     a.window_s = window_s;
     a.formants = formants;
     try {
-        return withoutGil([&] { return soundToFormants(w, a); });
+        const PythonProgress report{py::none()};
+        return withoutGil([&] { return soundToFormants(w, a, [&](double f) { report("formants", f); }); });
     } catch (const std::invalid_argument& e) { throw InputError(name, 0, e.what()); }
 }
 
