@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what glossa needs on Debian 12, only the packages that are missing.
 # Build: compilers (g++ and clang++; clang-format for tools/format.sh), CMake, Eigen, SuiteSparse,
-#        SUNDIALS, libsndfile, CLI11, toml++, NLopt, GoogleTest, Google Benchmark.
+#        SUNDIALS, libsndfile, CLI11, toml++, NLopt, GoogleTest, Google Benchmark; pybind11 with
+#        python3-dev and numpy (the Python module, tools/python).
 # Checking: Praat (reference formant tracker), sox, espeak-ng, Debian's python3 with numpy/matplotlib
 #        (figures and helper scripts); clang with libFuzzer (tools/fuzz.sh), GNU Parallel (the
 #        cluster recipe's test).
@@ -11,6 +12,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libsundials-dev libsndfile1-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libnlopt-cxx-dev
   libgtest-dev googletest libbenchmark-dev
+  pybind11-dev python3-pybind11 python3-dev
   praat sox espeak-ng python3 python3-numpy python3-matplotlib
   clang libclang-rt-14-dev parallel
 )

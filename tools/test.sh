@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, checks the C++ formatting (tools/format.sh --check), builds glossa
-# with its tests and runs them all (ctest), then
+# with its tests and the Python module (made importable: tools/install-python.sh) and runs them
+# all (ctest), then
 #   - the same Release build and tests with clang++ (both compilers build with -Werror);
 #   - the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   - every reader under libFuzzer for 30 s each (tools/fuzz.sh --ci).
@@ -13,6 +14,8 @@ bash tools/format.sh --check
 jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGLOSSA_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
+# The Python module importable by /usr/bin/python3 from anywhere (a .pth naming build/).
+bash tools/install-python.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
 # The long simulations (muscles, fits, Praat comparisons of renders, the regression suite) are
 # compiler-independent physics already checked above; the other passes leave them out.
