@@ -3,8 +3,9 @@
 and bad input raises the documented exceptions carrying the program's one-line messages.
 Run by ctest (tests/CMakeLists.txt) as: /usr/bin/python3 test_python.py, with PYTHONPATH naming the
 built module and GLOSSA_PROGRAM the program."""
+import json
 import os
-import signal
+import re
 import subprocess
 import tempfile
 import threading
@@ -219,7 +220,6 @@ class Errors(unittest.TestCase):
         # As the program's failing simulation (tests/cli/test_cli.sh): on a tongue 100 times softer whose
         # muscles pull 10⁴ times harder, GGP and STY at −100 mm in 10 ms invert an element.
         text = read(os.path.join(SOURCE, "biomech", "data", "tongue2d.json"))
-        import re
         text = re.sub(r'"c10_pa": [0-9.]*', '"c10_pa": 10', text)
         text = re.sub(r'"c20_pa": [0-9.]*', '"c20_pa": 5', text)
         text = re.sub(r'"max_force_n": ([0-9.]*)', r'"max_force_n": \1e4', text)
@@ -240,12 +240,14 @@ class Interrupt(unittest.TestCase):
     """Ctrl-C (SIGINT, sent 0.3 s into a call that takes seconds) stops the call within moments."""
 
     def interrupted_within(self, call):
-        timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+        # Sent by another process, so that it arrives whether or not the call holds the GIL.
         t0 = time.monotonic()
-        timer.start()
-        with self.assertRaises(KeyboardInterrupt):
-            call()
-        timer.join()
+        sender = subprocess.Popen(["/bin/sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}"])
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                call()
+        finally:
+            sender.wait()
         return time.monotonic() - t0
 
     def test_ctrl_c_stops_long_calls(self):
@@ -258,7 +260,8 @@ class Interrupt(unittest.TestCase):
                            ("tube (waveguide)", lambda: glossa.tube(os.path.join(EXAMPLES, "two_tube_a.csv"),
                                                                     duration=30)),
                            ("formants", lambda: glossa.formants(noise, 16000))):
-            self.assertLess(self.interrupted_within(call), 1.5, what)
+            with self.subTest(what):
+                self.assertLess(self.interrupted_within(call), 1.5)
 
 
 class Model(unittest.TestCase):
@@ -274,6 +277,17 @@ class Model(unittest.TestCase):
         for name, points in m.walls_mm.items():
             self.assertIn(f"wall {name}: {len(points)} points", out)
         self.assertEqual(len(m.surface), glossa.render([(0, 0.02, "_")], model=m).contours_mm.shape[1])
+        # The geometry is the model file's (metres there, mm here).
+        f = json.loads(read(os.path.join(SOURCE, "biomech", "data", "tongue2d.json")))
+        np.testing.assert_allclose(m.nodes_mm, np.array(f["nodes"]) * 1e3, rtol=1e-12)
+        self.assertEqual([list(q) for q in m.quads], f["elements"])
+        self.assertEqual((m.fixed_nodes, m.hyoid_nodes), (f["fixed_nodes"], f["hyoid_nodes"]))
+        self.assertEqual(m.max_force_n, {mu["name"]: mu["max_force_n"] for mu in f["muscles"]})
+        for w in f["walls"]:
+            np.testing.assert_allclose(m.walls_mm[w["name"]], np.array(w["points"]) * 1e3, rtol=1e-12)
+        for name, p in f["landmarks"].items():
+            np.testing.assert_allclose(m.landmarks_mm[name], np.array(p) * 1e3, rtol=1e-12)
+        self.assertAlmostEqual(m.thickness_mm, f["thickness_m"] * 1e3)
 
 
 class Fit(unittest.TestCase):
