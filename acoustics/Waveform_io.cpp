@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -87,7 +88,9 @@ Waveform readSoundFile(const std::string& path) {
     if (!f) {
         const std::string problem = std::string("cannot read as sound: ") + sf_strerror(nullptr);
         // A file that opens is not a sound; one that does not open is not there (or not ours).
-        if (!std::ifstream(path, std::ios::binary)) throw FileAccessError(path, problem);
+        std::error_code ec;
+        if (!std::ifstream(path, std::ios::binary) || std::filesystem::is_directory(path, ec))
+            throw FileAccessError(path, problem);
         throw InputError(path, 0, problem);
     }
     return readOpenSound(f.get(), info, path);

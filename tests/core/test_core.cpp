@@ -95,6 +95,21 @@ TEST(CsvTable, ReadsAFileUnderItsPath) {
     EXPECT_EQ(t.row_lines, (std::vector<int>{2, 3}));
 }
 
+// A file that cannot be opened is a FileAccessError (Python: OSError), a bad one a plain InputError.
+TEST(CsvTable, AFileThatCannotBeOpenedIsAFileAccessError) {
+    const TempDir d;
+    EXPECT_THROW(readTextFile(d / "missing.csv"), FileAccessError);
+    EXPECT_THROW(readTextFile(d.path().string()), FileAccessError);  // a directory
+    const std::string bad = d / "bad.csv";
+    std::ofstream(bad) << "a\nx\n";
+    try {
+        readCsvTable(bad);
+        ADD_FAILURE() << "no error";
+    } catch (const FileAccessError&) {
+        ADD_FAILURE() << "a readable file is not a FileAccessError";
+    } catch (const InputError& e) { EXPECT_EQ(e.line(), 2); }
+}
+
 TEST(AtomicFile, TheFileAppearsOnlyOnCommit) {
     const TempDir d;
     const std::string path = d / "out.txt";

@@ -189,6 +189,7 @@ class Errors(unittest.TestCase):
         self.assertRaisesAsProgram(OSError, lambda: glossa.render(tmp("none.score")), "render", tmp("none.score"))
         self.assertRaisesAsProgram(OSError, lambda: glossa.formants(tmp("none.wav")), "formants", tmp("none.wav"))
         self.assertRaisesAsProgram(ValueError, lambda: glossa.formants(score), "formants", score)
+        self.assertRaisesAsProgram(OSError, lambda: glossa.formants(TMP), "formants", TMP)  # a directory
         targets = tmp("t.toml", "[phoneme._]\nlambda_mm = { XYZ = 1 }\n")
         self.assertRaisesAsProgram(ValueError, lambda: glossa.render(KAK, targets=targets),
                                    "render", KAK, "--targets", targets)
@@ -215,6 +216,10 @@ class Errors(unittest.TestCase):
             glossa.render(KAK, rate=0)
         with self.assertRaises(TypeError):
             glossa.transfer(None)
+        with self.assertRaises(TypeError):
+            glossa.render([(0, 0.1)])
+        with self.assertRaises(ValueError):
+            glossa.formants(np.ones(1000), -1)
 
     def test_failed_simulation(self):
         # As the program's failing simulation (tests/cli/test_cli.sh): on a tongue 100 times softer whose
@@ -237,31 +242,33 @@ class Errors(unittest.TestCase):
 
 
 class Interrupt(unittest.TestCase):
-    """Ctrl-C (SIGINT, sent 0.3 s into a call that takes seconds) stops the call within moments."""
+    """Ctrl-C (SIGINT, sent 0.3 s into a call that takes seconds) stops the call within a second."""
 
     def interrupted_within(self, call):
-        # Sent by another process, so that it arrives whether or not the call holds the GIL.
-        t0 = time.monotonic()
-        sender = subprocess.Popen(["/bin/sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}"])
+        """Seconds from the signal to the KeyboardInterrupt. The signal is sent by another process
+        (it arrives whether or not the call holds the GIL), which prints when it sent it."""
+        sender = subprocess.Popen(["/bin/sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}; date +%s.%N"],
+                                  stdout=subprocess.PIPE, text=True)
         try:
             with self.assertRaises(KeyboardInterrupt):
                 call()
+            stopped = time.time()
         finally:
-            sender.wait()
-        return time.monotonic() - t0
+            sent = float(sender.communicate()[0])
+        return stopped - sent
 
     def test_ctrl_c_stops_long_calls(self):
         # Each call takes 3–6 s uninterrupted (a loaded 2-core machine); if the signal were only
         # seen when it returns, the KeyboardInterrupt would come that late.
         segments = [(0.0, 0.1, "_")] + [(0.1 + 0.32 * i + d0, 0.1 + 0.32 * i + d1, p)
                                          for i in range(20) for d0, d1, p in ((0, 0.1, "k"), (0.1, 0.32, "a"))]
-        noise = np.random.default_rng(1).standard_normal(16000 * 300)
+        noise = np.random.default_rng(1).standard_normal(16000 * 60)  # 60000 frames at a 1-ms step
         for what, call in (("render (tongue)", lambda: glossa.render(segments)),
                            ("tube (waveguide)", lambda: glossa.tube(os.path.join(EXAMPLES, "two_tube_a.csv"),
                                                                     duration=30)),
-                           ("formants", lambda: glossa.formants(noise, 16000))):
+                           ("formants", lambda: glossa.formants(noise, 16000, step=0.001))):
             with self.subTest(what):
-                self.assertLess(self.interrupted_within(call), 1.5)
+                self.assertLess(self.interrupted_within(call), 1.0)
 
 
 class Model(unittest.TestCase):

@@ -20,6 +20,32 @@ int errorLine(const std::string& text) {
     return -1;
 }
 
+// Segments given as values (the Python module's lists) pass the reader's checks and give the
+// score the same lines give.
+TEST(Score, FromSegmentsAsFromText) {
+    const Score text = parseScore("0 0.1 _\n0.1 0.3 ɛ\n0.3 0.4 k\nf0 0.1 120\n", "s");
+    const Score values =
+        scoreFromSegments({{0, 0.1, "_", 1}, {0.1, 0.3, "ɛ", 2}, {0.3, 0.4, "k", 3}}, {{0.1, 120, 4}}, "s");
+    ASSERT_EQ(values.segments.size(), text.segments.size());
+    for (size_t i = 0; i < text.segments.size(); ++i) {
+        EXPECT_EQ(values.segments[i].phoneme, text.segments[i].phoneme);
+        EXPECT_EQ(values.segments[i].end_s, text.segments[i].end_s);
+    }
+    ASSERT_EQ(values.pitch.size(), 1u);
+    EXPECT_EQ(values.pitch[0].f0_hz, 120);
+    auto line = [](const std::vector<Segment>& g, const std::vector<PitchPoint>& p) {
+        try {
+            scoreFromSegments(g, p, "list");
+        } catch (const InputError& e) { return e.line(); }
+        return -1;
+    };
+    EXPECT_EQ(line({{0, 0.1, "_", 1}, {0.1, 0.2, "x", 2}}, {}), 2);            // unknown phoneme
+    EXPECT_EQ(line({{0, 0.1, "_", 1}, {0.15, 0.2, "a", 2}}, {}), 2);           // gap
+    EXPECT_EQ(line({{0, 0.1, "_", 1}}, {{0.05, 900, 2}}), 2);                  // F0 out of range
+    EXPECT_EQ(line({{0, 0.1, "_", 1}}, {{0.05, 100, 2}, {0.04, 100, 3}}), 3);  // pitch times decrease
+    EXPECT_EQ(line({}, {}), 0);                                                // no segments
+}
+
 TEST(Score, ReadsSegmentsPitchAndAliases) {
     const Score s = parseScore(
         "# /kak/\n0 0.1 _\n0.1 0.18 k\n0.18 0.4 a   # vowel\n0.4 0.48 k\n0.48 0.6 _\n"

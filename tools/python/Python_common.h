@@ -86,6 +86,7 @@ scores::TargetTable targetsOf(py::handle obj);
 void bindAcoustics(py::module_& m);
 void bindSound(py::module_& m);
 void bindRender(py::module_& m);
+void bindModel(py::module_& m);
 void bindFit(py::module_& m);
 
 }  // namespace glossa::python

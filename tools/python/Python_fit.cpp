@@ -36,8 +36,10 @@ py::object fitClosure(const std::string& stop, const scores::TargetTable& table,
     if (!muscles.is_none()) s.muscles = muscles.cast<std::vector<std::string>>();
     if (max_evaluations > 0) s.max_evaluations = max_evaluations;
     const scores::PhonemeTarget& from = startOf(table, stop, start);
-    const synth::ClosureFit r =
-        withoutGil([&] { return synth::fitClosure(from, model, s, [&](int n, double) { progress("fit", n); }); });
+    const synth::ClosureFit r = withoutGil([&] {
+        return synth::fitClosure(from, model, s,
+                                 [&](int n, double) { progress("fit", double(n) / s.max_evaluations); });
+    });
     py::dict forces;
     for (size_t m = 0; m < model.muscles.size() && m < r.muscle_force_n.size(); ++m)
         forces[py::str(model.muscles[m].name)] = r.muscle_force_n[m];
@@ -79,8 +81,10 @@ py::object fit(const std::string& phoneme_arg, py::object F1, py::object F2, py:
     s.fit_lips = lips;
     const std::array<double, 3> t{F1.cast<double>(), F2.cast<double>(), F3.cast<double>()};
     const scores::PhonemeTarget& from = startOf(table, phoneme, start);
-    const synth::VowelFit r =
-        withoutGil([&] { return synth::fitVowel(t, from, *model, s, [&](int n, double) { progress("fit", n); }); });
+    const synth::VowelFit r = withoutGil([&] {
+        return synth::fitVowel(t, from, *model, s,
+                               [&](int n, double) { progress("fit", double(n) / s.max_evaluations); });
+    });
     if (r.formants.size() < 3) throw SimulationError("fit: no candidate gave an open vowel tract");
     py::list f_hz, contour;
     for (const auto& x : r.formants) f_hz.append(x.frequency_hz);

@@ -60,6 +60,7 @@ PYBIND11_MODULE(glossa, m) {
     });
     gp::bindAcoustics(m);
     gp::bindSound(m);
+    gp::bindModel(m);
     gp::bindRender(m);
     gp::bindFit(m);
 }

@@ -1,5 +1,4 @@
-// glossa.render (`glossa render`: a score → speech with every intermediate) and glossa.model
-// (the tongue model's geometry, `glossa model`).
+// glossa.render (`glossa render`): a score → speech, with every intermediate as arrays.
 #include "Python_common.h"
 #include "glossa/DurationLimit.h"
 #include "glossa/biomech/TongueSurface.h"
@@ -32,15 +31,20 @@ scores::Score scoreOf(py::handle score, py::handle pitch) {
     std::vector<scores::Segment> segments;
     std::vector<scores::PitchPoint> points;
     int line = 0;
-    for (py::handle item : score) {
-        const auto [start, end, phoneme] = item.cast<std::tuple<double, double, std::string>>();
-        segments.push_back({start, end, phoneme, ++line});
-    }
-    if (!pitch.is_none())
-        for (py::handle item : pitch) {
-            const auto [time, hz] = item.cast<std::tuple<double, double>>();
-            points.push_back({time, hz, ++line});
+    try {
+        for (py::handle item : score) {
+            const auto [start, end, phoneme] = item.cast<std::tuple<double, double, std::string>>();
+            segments.push_back({start, end, phoneme, ++line});
         }
+        if (!pitch.is_none())
+            for (py::handle item : pitch) {
+                const auto [time, hz] = item.cast<std::tuple<double, double>>();
+                points.push_back({time, hz, ++line});
+            }
+    } catch (const py::cast_error&) {
+        throw py::type_error("render: item " + std::to_string(line + 1) +
+                             ": expected (start_s, end_s, phoneme) segments and (time_s, f0_hz) pitch points");
+    }
     return scores::scoreFromSegments(segments, points, "score");
 }
 
@@ -98,12 +102,10 @@ std::unique_ptr<RenderResult> render(py::object score_arg, py::object pitch, dou
 }
 
 void bindRenderResult(py::module_& m);
-void bindModel(py::module_& m);
 
 }  // namespace
 
 void bindRender(py::module_& m) {
-    bindModel(m);
     bindRenderResult(m);
     m.def("render", &render, py::arg("score"), py::arg("pitch") = py::none(), py::arg("rate") = 1.0,
           py::arg("fs") = 44100.0, py::arg("frame") = 0.005, py::arg("seed") = 1, py::arg("no_noise") = false,
@@ -121,47 +123,18 @@ void bindRender(py::module_& m) {
 
 namespace {
 
-void bindRenderResult(py::module_& m) {
-    py::class_<RenderResult>(m, "Render",
-                             "The result of glossa.render: .audio (Pa at 1 m, a numpy view), .fs, .sound (a\n"
-                             "glossa.Sound), .frame_times (s), .formants (exact, per frame; a glossa.FormantTrack\n"
-                             "as `render --formants`), .areas (glossa.AreaFunctionSequence as `--areas`),\n"
-                             "tongue landmarks and contours (mm), muscle and contact forces (N), .segments as\n"
-                             "rendered and .textgrid().")
-        .def_property_readonly(
-            "audio", [](py::object self) { return view(self.cast<RenderResult&>().speech.sound.samples, self); })
-        .def_property_readonly("fs", [](const RenderResult& r) { return r.speech.sound.sample_rate_hz; })
-        .def_property_readonly(
-            "sound", [](const RenderResult& r) -> const acoustics::Waveform& { return r.speech.sound; },
-            py::return_value_policy::reference_internal)
-        .def_property_readonly(
-            "frame_times", [](py::object self) { return view(self.cast<RenderResult&>().speech.areas.time_s, self); })
-        .def_property_readonly("formants",
-                               [](py::object self) -> py::object {
-                                   auto& r = self.cast<RenderResult&>();
-                                   if (!r.has_formants) return py::none();
-                                   return py::cast(&r.formants, py::return_value_policy::reference_internal, self);
-                               })
-        .def_property_readonly(
-            "areas", [](const RenderResult& r) -> const acoustics::AreaFunctionSequence& { return r.speech.areas; },
-            py::return_value_policy::reference_internal)
-        .def_property_readonly("segments",
-                               [](const RenderResult& r) {
-                                   py::list out;
-                                   for (const auto& g : r.speech.articulation.segments)
-                                       out.append(py::make_tuple(g.start_s, g.end_s, g.phoneme));
-                                   return out;
-                               })
-        .def_property_readonly(
-            "landmarks_mm",
-            [](const RenderResult& r) {
-                py::dict out;
-                for (size_t i = 0; i < r.surface.landmarks.size(); ++i) {
-                    py::array_t<double> xy = nodePositions_mm(r.speech.frames, {r.surface.landmarks[i]});
-                    out[biomech::TongueSurface::kLandmarkNames[i]] = xy.attr("reshape")(xy.shape(0), 2);
-                }
-                return out;
-            })
+// The tongue's tracks of a render: landmarks and contours (mm), muscle and contact forces (N).
+void bindTongueTracks(py::class_<RenderResult>& c) {
+    c.def_property_readonly("landmarks_mm",
+                            [](const RenderResult& r) {
+                                py::dict out;
+                                for (size_t i = 0; i < r.surface.landmarks.size(); ++i) {
+                                    py::array_t<double> xy =
+                                        nodePositions_mm(r.speech.frames, {r.surface.landmarks[i]});
+                                    out[biomech::TongueSurface::kLandmarkNames[i]] = xy.attr("reshape")(xy.shape(0), 2);
+                                }
+                                return out;
+                            })
         .def_property_readonly(
             "contours_mm", [](const RenderResult& r) { return nodePositions_mm(r.speech.frames, r.surface.contour); })
         .def_property_readonly("muscles",
@@ -186,10 +159,42 @@ void bindRenderResult(py::module_& m) {
                                [](const RenderResult& r) {
                                    return perFrame(r.speech.frames, [](const auto& f) { return f.contact_force_n; });
                                })
-        .def_property_readonly("penetration_mm",
+        .def_property_readonly("penetration_mm", [](const RenderResult& r) {
+            return perFrame(r.speech.frames, [](const auto& f) { return f.penetration_m * kMm; });
+        });
+}
+
+void bindRenderResult(py::module_& m) {
+    py::class_<RenderResult> c(m, "Render",
+                               "The result of glossa.render: .audio (Pa at 1 m, a numpy view), .fs, .sound (a\n"
+                               "glossa.Sound), .frame_times (s), .formants (exact, per frame; a glossa.FormantTrack\n"
+                               "as `render --formants`), .areas (glossa.AreaFunctionSequence as `--areas`),\n"
+                               "tongue landmarks and contours (mm), muscle and contact forces (N), .segments as\n"
+                               "rendered and .textgrid().");
+    bindTongueTracks(c);
+    c.def_property_readonly("audio",
+                            [](py::object self) { return view(self.cast<RenderResult&>().speech.sound.samples, self); })
+        .def_property_readonly("fs", [](const RenderResult& r) { return r.speech.sound.sample_rate_hz; })
+        .def_property_readonly(
+            "sound", [](const RenderResult& r) -> const acoustics::Waveform& { return r.speech.sound; },
+            py::return_value_policy::reference_internal)
+        .def_property_readonly(
+            "frame_times", [](py::object self) { return view(self.cast<RenderResult&>().speech.areas.time_s, self); })
+        .def_property_readonly("formants",
+                               [](py::object self) -> py::object {
+                                   auto& r = self.cast<RenderResult&>();
+                                   if (!r.has_formants) return py::none();
+                                   return py::cast(&r.formants, py::return_value_policy::reference_internal, self);
+                               })
+        .def_property_readonly(
+            "areas", [](const RenderResult& r) -> const acoustics::AreaFunctionSequence& { return r.speech.areas; },
+            py::return_value_policy::reference_internal)
+        .def_property_readonly("segments",
                                [](const RenderResult& r) {
-                                   return perFrame(r.speech.frames,
-                                                   [](const auto& f) { return f.penetration_m * kMm; });
+                                   py::list out;
+                                   for (const auto& g : r.speech.articulation.segments)
+                                       out.append(py::make_tuple(g.start_s, g.end_s, g.phoneme));
+                                   return out;
                                })
         .def_property_readonly("stats",
                                [](const RenderResult& r) {
@@ -211,84 +216,6 @@ void bindRenderResult(py::module_& m) {
                 return scores::formatTextGrid(a.segments, 0, a.end_s, a.pitch);
             },
             "The segments as rendered, a Praat TextGrid (`render --textgrid`).");
-}
-
-// Points of a polyline as (n × 2) mm.
-py::array_t<double> polyline_mm(const std::vector<Eigen::Vector2d>& points) {
-    py::array_t<double> out({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(2)});
-    auto o = out.mutable_unchecked<2>();
-    for (size_t i = 0; i < points.size(); ++i) {
-        o(i, 0) = points[i].x() * kMm;
-        o(i, 1) = points[i].y() * kMm;
-    }
-    return out;
-}
-
-py::dict walls_mm(const std::vector<biomech::Wall>& walls) {
-    py::dict out;
-    for (const auto& w : walls) out[py::str(w.name)] = polyline_mm(w.points_m);
-    return out;
-}
-
-void bindModel(py::module_& m) {
-    using biomech::TongueModel;
-    py::class_<TongueModel, std::shared_ptr<TongueModel>>(
-        m, "TongueModel",
-        "The 2D tongue model at rest (mm): .nodes_mm, .quads (node indices), .muscles, .max_force_n,\n"
-        ".fibers_mm (each muscle's macrofibres), .walls_mm (contact surfaces), .outlines_mm, .landmarks_mm,\n"
-        ".fixed_nodes, .hyoid_nodes, .surface (contour node indices root -> tip), .surface_landmarks.")
-        .def_property_readonly("nodes_mm", [](const TongueModel& t) { return polyline_mm(t.mesh.nodes_m); })
-        .def_property_readonly("quads", [](const TongueModel& t) { return t.mesh.quads; })
-        .def_property_readonly("thickness_mm", [](const TongueModel& t) { return t.mesh.thickness_m * kMm; })
-        .def_readonly("fixed_nodes", &TongueModel::fixed_nodes)
-        .def_readonly("hyoid_nodes", &TongueModel::hyoid_nodes)
-        .def_property_readonly("muscles",
-                               [](const TongueModel& t) {
-                                   std::vector<std::string> names;
-                                   for (const auto& mu : t.muscles) names.push_back(mu.name);
-                                   return names;
-                               })
-        .def_property_readonly("max_force_n",
-                               [](const TongueModel& t) {
-                                   py::dict d;
-                                   for (const auto& mu : t.muscles) d[py::str(mu.name)] = mu.max_force_n;
-                                   return d;
-                               })
-        .def_property_readonly("fibers_mm",
-                               [](const TongueModel& t) {
-                                   py::dict d;
-                                   for (const auto& mu : t.muscles) {
-                                       py::list fibers;
-                                       for (const auto& f : mu.fibers) {
-                                           std::vector<Eigen::Vector2d> p;
-                                           for (const auto& q : f.points) p.push_back(t.position(q, t.mesh.nodes_m));
-                                           fibers.append(polyline_mm(p));
-                                       }
-                                       d[py::str(mu.name)] = fibers;
-                                   }
-                                   return d;
-                               })
-        .def_property_readonly("walls_mm", [](const TongueModel& t) { return walls_mm(t.walls); })
-        .def_property_readonly("outlines_mm", [](const TongueModel& t) { return walls_mm(t.outlines); })
-        .def_property_readonly("landmarks_mm",
-                               [](const TongueModel& t) {
-                                   py::dict d;
-                                   for (const auto& [name, p] : t.landmarks)
-                                       d[py::str(name)] = py::make_tuple(p.x() * kMm, p.y() * kMm);
-                                   return d;
-                               })
-        .def_property_readonly("surface",
-                               [](const TongueModel& t) { return biomech::findTongueSurface(t.mesh).contour; })
-        .def_property_readonly("surface_landmarks", [](const TongueModel& t) {
-            const biomech::TongueSurface s = biomech::findTongueSurface(t.mesh);
-            py::dict d;
-            for (size_t i = 0; i < s.landmarks.size(); ++i)
-                d[biomech::TongueSurface::kLandmarkNames[i]] = s.landmarks[i];
-            return d;
-        });
-    m.def(
-        "model", [](py::object path) { return modelOf(path); }, py::arg("path") = py::none(),
-        "The tongue model (glossa's own, or a model file); its geometry at rest (`glossa model`).");
 }
 
 }  // namespace

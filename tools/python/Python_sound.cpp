@@ -19,6 +19,15 @@ using namespace acoustics;
 using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// Samples at a rate (> 0 Hz: the files' rates are, libsndfile checks them there).
+Waveform soundOfSamples(const Doubles& samples, double fs) {
+    if (!(fs > 0 && std::isfinite(fs))) throw py::value_error("fs: the sample rate must be > 0 Hz");
+    Waveform w;
+    w.sample_rate_hz = fs;
+    w.samples.assign(samples.data(), samples.data() + samples.size());
+    return w;
+}
+
 // The sound of an argument: a glossa.Sound, a path, or samples with their rate.
 Waveform soundOf(py::handle sound, py::handle fs, std::string& name) {
     if (py::isinstance<Waveform>(sound)) {
@@ -34,10 +43,7 @@ Waveform soundOf(py::handle sound, py::handle fs, std::string& name) {
     if (fs.is_none()) throw py::type_error("formants: samples given as an array need their rate, fs=HZ");
     const Doubles a = py::cast<Doubles>(sound);
     if (a.ndim() != 1) throw InputError(name, 0, "expected a 1-D array of samples");
-    Waveform w;
-    w.sample_rate_hz = fs.cast<double>();
-    w.samples.assign(a.data(), a.data() + a.size());
-    return w;
+    return soundOfSamples(a, fs.cast<double>());
 }
 
 // A track's values as (frames × max_formants) arrays, NaN where a frame has fewer formants.
@@ -77,7 +83,7 @@ Waveform tube(py::object areas, double f0_hz, double duration_s, double fs_hz, d
 }
 
 FormantTrack formants(py::object sound, py::object fs, double ceiling_hz, double step_s, double window_s,
-                      double formants) {
+                      double formants, py::object progress) {
     std::string name;
     const Waveform w = soundOf(sound, fs, name);
     FormantAnalysis a;
@@ -86,7 +92,7 @@ FormantTrack formants(py::object sound, py::object fs, double ceiling_hz, double
     a.window_s = window_s;
     a.formants = formants;
     try {
-        const PythonProgress report{py::none()};
+        const PythonProgress report{progress};
         return withoutGil([&] { return soundToFormants(w, a, [&](double f) { report("formants", f); }); });
     } catch (const std::invalid_argument& e) { throw InputError(name, 0, e.what()); }
 }
@@ -132,10 +138,8 @@ void bindSound(py::module_& m) {
                          "Mono samples with their rate: .samples (a numpy view, no copy), .fs (Hz). Rendered speech\n"
                          "is the radiated pressure in Pa at 1 m. Sound(samples, fs) copies an array.")
         .def(py::init([](const Doubles& samples, double fs) {
-                 Waveform w;
-                 w.sample_rate_hz = fs;
-                 w.samples.assign(samples.data(), samples.data() + samples.size());
-                 return w;
+                 if (samples.ndim() != 1) throw py::value_error("Sound: expected a 1-D array of samples");
+                 return soundOfSamples(samples, fs);
              }),
              py::arg("samples"), py::arg("fs"))
         .def_property_readonly("samples", [](py::object self) { return view(self.cast<Waveform&>().samples, self); })
@@ -168,8 +172,10 @@ void bindSound(py::module_& m) {
     bindFormantTrack(m);
     m.def("formants", &formants, py::arg("sound"), py::arg("fs") = py::none(), py::arg("ceiling") = 5000.0,
           py::arg("step") = 0.005, py::arg("window") = 0.025, py::arg("formants") = 5.0,
+          py::arg("progress") = py::none(),
           "Praat-compatible formant tracking (To Formant (burg)) of a 1-D array of samples at fs Hz, a\n"
-          "glossa.Sound or a sound file's path; `glossa formants`. Returns a glossa.FormantTrack.");
+          "glossa.Sound or a sound file's path; `glossa formants`. progress(stage, fraction): called every 100\n"
+          "frames. Returns a glossa.FormantTrack.");
 }
 
 }  // namespace glossa::python
