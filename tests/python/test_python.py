@@ -262,11 +262,11 @@ class Interrupt(unittest.TestCase):
         # seen when it returns, the KeyboardInterrupt would come that late.
         segments = [(0.0, 0.1, "_")] + [(0.1 + 0.32 * i + d0, 0.1 + 0.32 * i + d1, p)
                                          for i in range(20) for d0, d1, p in ((0, 0.1, "k"), (0.1, 0.32, "a"))]
-        noise = np.random.default_rng(1).standard_normal(16000 * 60)  # 60000 frames at a 1-ms step
+        noise = np.random.default_rng(1).standard_normal(16000 * 60)  # 300000 frames at a 0.2-ms step
         for what, call in (("render (tongue)", lambda: glossa.render(segments)),
                            ("tube (waveguide)", lambda: glossa.tube(os.path.join(EXAMPLES, "two_tube_a.csv"),
                                                                     duration=30)),
-                           ("formants", lambda: glossa.formants(noise, 16000, step=0.001))):
+                           ("formants", lambda: glossa.formants(noise, 16000, step=0.0002))):
             with self.subTest(what):
                 self.assertLess(self.interrupted_within(call), 1.0)
 
