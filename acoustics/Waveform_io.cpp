@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -83,7 +85,14 @@ SF_VIRTUAL_IO memoryIo() {
 Waveform readSoundFile(const std::string& path) {
     SF_INFO info{};
     SndfilePtr f(sf_open(path.c_str(), SFM_READ, &info));
-    if (!f) throw InputError(path, 0, std::string("cannot read as sound: ") + sf_strerror(nullptr));
+    if (!f) {
+        const std::string problem = std::string("cannot read as sound: ") + sf_strerror(nullptr);
+        // A file that opens is not a sound; one that does not open is not there (or not ours).
+        std::error_code ec;
+        if (!std::ifstream(path, std::ios::binary) || std::filesystem::is_directory(path, ec))
+            throw FileAccessError(path, problem);
+        throw InputError(path, 0, problem);
+    }
     return readOpenSound(f.get(), info, path);
 }
 
