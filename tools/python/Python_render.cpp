@@ -204,9 +204,15 @@ void bindRenderResult(py::module_& m) {
                                    d["areas_s"] = sp.areas_s;
                                    d["sound_s"] = sp.sound_s;
                                    d["formants_s"] = sp.formants_s;
-                                   d["steps"] = sp.tongue_stats.steps;
-                                   d["rejected"] = sp.tongue_stats.rejected;
-                                   d["newton_iterations"] = sp.tongue_stats.newton_iterations;
+                                   // SUNDIALS IDA's counters, as `glossa render --stats` prints them
+                                   const auto& t = sp.tongue_stats;
+                                   d["steps"] = t.steps;
+                                   d["residual_evaluations"] = t.residual_evaluations;
+                                   d["jacobian_evaluations"] = t.jacobian_evaluations;
+                                   d["linear_setups"] = t.linear_setups;
+                                   d["nonlinear_iterations"] = t.nonlinear_iterations;
+                                   d["error_test_failures"] = t.error_test_failures;
+                                   d["convergence_failures"] = t.convergence_failures;
                                    return d;
                                })
         .def(
