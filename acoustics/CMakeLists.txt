@@ -18,6 +18,7 @@ add_library(glossa_acoustics
   Sound_to_Formant.cpp
   FormantTrack_io.cpp
   MidSagittal_to_AreaFunction.cpp
+  Sound_to_Spectrogram.cpp
 )
 target_include_directories(glossa_acoustics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glossa_acoustics PUBLIC glossa_core PRIVATE glossa_warnings PkgConfig::SNDFILE)

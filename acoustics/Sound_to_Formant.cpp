@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "glossa/acoustics/GaussianWindow.h"
 #include "glossa/acoustics/LPC.h"
 #include "glossa/acoustics/Resampler.h"
 
@@ -66,16 +67,6 @@ std::vector<Formant> formantsFromLpc(const std::vector<double>& a, double nyquis
     std::sort(out.begin(), out.end(),
               [](const Formant& p, const Formant& q) { return p.frequency_hz < q.frequency_hz; });
     return out;
-}
-
-std::vector<double> gaussianWindow(long n) {
-    std::vector<double> w(n);
-    const double mid = 0.5 * (n + 1), edge = std::exp(-12.0);
-    for (long i = 1; i <= n; ++i) {
-        const double d = (i - mid) / (n + 1);
-        w[i - 1] = (std::exp(-48.0 * d * d) - edge) / (1 - edge);
-    }
-    return w;
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ add_executable(test_acoustics
   acoustics/test_formant_tracking.cpp
   acoustics/test_midsagittal.cpp
   acoustics/test_sound_parts.cpp
+  acoustics/test_spectrogram.cpp
 )
 target_link_libraries(test_acoustics PRIVATE glossa_test_support glossa_acoustics GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_acoustics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
