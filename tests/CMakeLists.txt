@@ -55,6 +55,11 @@ add_test(NAME regression_suite COMMAND glossa check ${CMAKE_CURRENT_SOURCE_DIR}/
 add_test(NAME cli_contracts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:glossa>
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
+# Figures (SVG, PNG) and the HTML viewer in headless Chromium.
+add_test(NAME figures_and_viewer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_figures.sh $<TARGET_FILE:glossa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(figures_and_viewer PROPERTIES TIMEOUT 300)
+
 # `cmake --install` to a fresh prefix: the installed glossa finds its data and renders anywhere.
 add_test(NAME install_renders_from_any_directory
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})

@@ -99,14 +99,15 @@ BatchJob parseJob(const std::string& text, const std::string& name, int line, co
 
 const std::vector<std::string>& outputOptions(const std::string& command) {
     static const std::map<std::string, std::vector<std::string>> table = {
-        {"render", {"o", "output", "formants", "areas", "motion", "contours", "textgrid"}},
+        {"render", {"o", "output", "formants", "areas", "motion", "contours", "textgrid", "svg", "html"}},
         {"tube", {"o", "output"}},
         {"transfer", {"spectrum"}},
         {"formants", {"o", "output"}},
         {"model", {"svg"}},
         {"simulate", {"o", "output", "contours"}},
         {"check", {"junit"}},
-        {"fit", {"o", "output", "report"}}};
+        {"fit", {"o", "output", "report"}},
+        {"plot", {"o", "output", "png"}}};
     static const std::vector<std::string> none;
     const auto it = table.find(command);
     return it == table.end() ? none : it->second;

@@ -21,6 +21,7 @@ Runner addCheckCommand(CLI::App& app);
 Runner addFitCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);
 Runner addBatchCommand(CLI::App& app);
+Runner addPlotCommand(CLI::App& app);
 
 // Registers every subcommand on `app`, with the function that runs each.
 void registerCommands(CLI::App& app, std::map<CLI::App*, Runner>& runners);

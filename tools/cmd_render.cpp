@@ -1,14 +1,18 @@
 // glossa render SCORE [-o OUT.wav] [--formants F.csv] [--areas A.csv] [--motion M.csv]
-//                     [--textgrid T.TextGrid] [--rate R] [--fs HZ]
+//                     [--textgrid T.TextGrid] [--svg FIG.svg] [--html VIEW.html] [--rate R] [--fs HZ]
 // The main job: a phoneme score → λ commands → FEM tongue → area functions → sound (Score_to_Speech).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
 #include "Commands.h"
+#include "Figures.h"
 #include "Progress.h"
+#include "Viewer_html.h"
 #include "glossa/AtomicFile.h"
+#include "glossa/CsvTable.h"
 #include "glossa/DurationLimit.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunction_io.h"
@@ -23,7 +27,7 @@ namespace glossa::tools {
 namespace {
 
 struct RenderOptions {
-    std::string score, wav = "out.wav", formants, areas, motion, textgrid, contours, forces;
+    std::string score, wav = "out.wav", formants, areas, motion, textgrid, contours, forces, svg, html;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
     double rate = 1, fs_hz = 44100, frame_s = 0.005;
     uint64_t seed = 1;
@@ -61,6 +65,34 @@ acoustics::FormantTrack formantTrack(const synth::Speech& sp, const synth::Speec
     return tr;
 }
 
+// The figure and the viewer of a render (--svg, --html); the viewer embeds the WAV as written.
+void writeFigures(const RenderOptions& opt, const synth::Speech& sp, const biomech::TongueModel& model,
+                  const biomech::TongueSurface& surf) {
+    std::vector<Interval> segs;
+    for (const auto& g : sp.articulation.segments) segs.push_back({g.start_s, g.end_s, g.phoneme});
+    char rate[32];
+    std::snprintf(rate, sizeof rate, ", rate %g", opt.rate);
+    const std::string title = std::filesystem::path(opt.score).filename().string() + (opt.rate == 1 ? "" : rate);
+    if (!opt.svg.empty())
+        writeTextFileAtomically(opt.svg,
+                                tractFigureSvg(tractWalls(model), surfaceMotion(sp.frames, surf, segs), title));
+    if (opt.html.empty()) return;
+    std::vector<std::vector<acoustics::Formant>> shown(sp.formants.size());  // none while the tract is closed
+    for (size_t k = 0; k < shown.size(); ++k)
+        if (sp.areas.frames[k].minArea_m2() >= acoustics::kOcclusionArea_m2) shown[k] = sp.formants[k];
+    ViewerInput in;
+    in.title = title;
+    in.wav_bytes = readTextFile(opt.wav);
+    in.duration_s = sp.sound.duration_s();
+    in.model = &model;
+    in.frames = &sp.frames;
+    in.areas = &sp.areas;
+    in.formants = &shown;
+    in.spectrogram = acoustics::soundToSpectrogram(sp.sound);
+    in.segments = segs;
+    writeTextFileAtomically(opt.html, viewerHtml(in));
+}
+
 }  // namespace
 
 Runner addRenderCommand(CLI::App& app) {
@@ -80,6 +112,12 @@ Runner addRenderCommand(CLI::App& app) {
                     "per frame each muscle's summed fibre force and the total contact force "
                     "(time_s,<MUSCLE>_n,…,contact_n; N)");
     sub->add_option("--textgrid", opt->textgrid, "the segments as rendered (after --rate), a Praat TextGrid");
+    sub->add_option("--svg", opt->svg,
+                    "a figure: the walls, the tongue contour at each segment's midpoint, the landmarks' "
+                    "trajectories (mm)");
+    sub->add_option("--html", opt->html,
+                    "a self-contained page that plays the sound and animates the tongue, walls, area function "
+                    "and spectrogram");
     sub->add_option("--rate", opt->rate, "speaking rate: R times faster (timing only; targets unchanged)")
         ->capture_default_str()
         ->check(CLI::Range(0.1, 10.0));
@@ -127,7 +165,7 @@ Runner addRenderCommand(CLI::App& app) {
             s.render.noise.frication = s.render.noise.bursts = false;
             s.render.voice.aspiration_flow_m3_s = 0;
         }
-        s.formants = !opt->formants.empty();
+        s.formants = !opt->formants.empty() || !opt->html.empty();
         // 3. Run, with progress on stderr.
         const synth::Speech sp = [&] {
             Progress progress("render", opt->progress_s);
@@ -159,6 +197,7 @@ Runner addRenderCommand(CLI::App& app) {
             writeTextFileAtomically(
                 opt->textgrid,
                 scores::formatTextGrid(sp.articulation.segments, 0, sp.articulation.end_s, sp.articulation.pitch));
+        writeFigures(*opt, sp, model, surf);
         return static_cast<int>(kOk);
     };
 }

@@ -30,6 +30,7 @@ void glossa::tools::registerCommands(CLI::App& app, std::map<CLI::App*, Runner>&
     add(addCheckCommand);
     add(addFitCommand);
     add(addAnalyzeCommand);
+    add(addPlotCommand);
     add(addBatchCommand);
 }
 

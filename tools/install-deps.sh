@@ -4,7 +4,9 @@
 #        SUNDIALS, libsndfile, CLI11, toml++, NLopt, GoogleTest, Google Benchmark.
 # Checking: Praat (reference formant tracker), sox, espeak-ng, Debian's python3 with numpy/matplotlib
 #        (figures and helper scripts); clang with libFuzzer (tools/fuzz.sh), GNU Parallel (the
-#        cluster recipe's test).
+#        cluster recipe's test); for the figures: librsvg2-bin (rsvg-convert: SVG → PNG),
+#        libxml2-utils (xmllint: the tests' XML check), chromium and nodejs (the HTML viewer's
+#        headless-browser test, tests/viewer/test_viewer.mjs, needs no npm package).
 set -euo pipefail
 packages=(
   build-essential clang clang-format cmake pkg-config
@@ -13,6 +15,7 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   praat sox espeak-ng python3 python3-numpy python3-matplotlib
   clang libclang-rt-14-dev parallel
+  librsvg2-bin libxml2-utils chromium nodejs
 )
 missing=()
 for p in "${packages[@]}"; do

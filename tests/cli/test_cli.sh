@@ -17,7 +17,7 @@ input_error() {  # rc file line
   [ "$1" -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qE "^$2:$3: " "$T/err"
 }
 
-for sub in "" transfer tube formants model simulate render check fit batch; do
+for sub in "" transfer tube formants model simulate render check fit batch plot; do
   if "$G" $sub --help >"$T/help" 2>&1 && grep -q -i "usage" "$T/help"; then ok; else bad "glossa $sub --help"; fi
 done
 
@@ -96,7 +96,7 @@ head -c 20000 "$T/uni.wav" >"$T/cut_data.wav"
 "$G" formants "$T/uni.wav" --ceiling 10 >/dev/null 2>&1; [ $? -eq 2 ] && ok || bad "formants: out-of-range option exits 2"
 
 # model: summary and drawing.
-"$G" model --svg "$T/model.svg" >"$T/model.txt" && grep -q "^nodes 120, elements 102" "$T/model.txt" && head -c 4 "$T/model.svg" | grep -q "<svg" && ok || bad "glossa model --svg"
+"$G" model --svg "$T/model.svg" >"$T/model.txt" && grep -q "^nodes 120, elements 102" "$T/model.txt" && grep -q "<svg xmlns" "$T/model.svg" && ok || bad "glossa model --svg"
 printf '{"format": "glossa-tongue-2d",\n "nodes": [x]}\n' >"$T/bad_model.json"
 "$G" model --model "$T/bad_model.json" --svg "$T/bad.svg" 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && grep -qE "^$T/bad_model.json:2: " "$T/err" && [ ! -e "$T/bad.svg" ] && ok || bad "bad model: exit $rc '$(cat "$T/err")'"
