@@ -88,12 +88,12 @@ try {
       return { tract: document.getElementById("tract").toDataURL(), area: document.getElementById("area").toDataURL(),
                spec: document.getElementById("spec").toDataURL(), t: a.currentTime };
     };
-    // Counts a canvas's pixels near a colour (within 40 per channel).
+    // Counts a canvas's pixels near a colour (within 16 per channel).
     window.count = (id, rgb) => {
       const c = document.getElementById(id), d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
       let n = 0;
       for (let i = 0; i < d.length; i += 4)
-        if (Math.abs(d[i] - rgb[0]) < 40 && Math.abs(d[i + 1] - rgb[1]) < 40 && Math.abs(d[i + 2] - rgb[2]) < 40) ++n;
+        if (Math.abs(d[i] - rgb[0]) < 16 && Math.abs(d[i + 1] - rgb[1]) < 16 && Math.abs(d[i + 2] - rgb[2]) < 16) ++n;
       return n;
     };
     // Pixels of the spectrogram's plot area that are neither white nor the drawn overlays.
@@ -115,7 +115,7 @@ try {
   if (a.spec === b.spec) fail("the spectrogram cursor did not move");
   const tongue = await run("count('tract', [0xf4, 0xd9, 0xd0])"), walls = await run("count('tract', [0x1f, 0x3a, 0x93])");
   const surface = await run("count('tract', [0xc0, 0x39, 0x2b])"), greys = await run("greys()");
-  if (tongue < 2000) fail(`tongue mesh: ${tongue} pixels`);
+  if (tongue < 20000) fail(`tongue mesh: ${tongue} pixels`);
   if (walls < 500) fail(`walls: ${walls} pixels`);
   if (surface < 300) fail(`tongue surface: ${surface} pixels`);
   if (greys < 5000) fail(`spectrogram: ${greys} grey pixels`);
