@@ -5,12 +5,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
 
 #include "TestSupport.h"
 #include "glossa/AtomicFile.h"
+#include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/acoustics/FormantTrack_io.h"
 #include "glossa/acoustics/LPC.h"
@@ -202,3 +204,33 @@ TEST_F(AgainstPraat, PraatOpensFormantFile) {
 }
 
 }  // namespace
+
+// The formant CSV reads back as written (absent formants and silent frames included); a bad
+// cell is an InputError at its line.
+TEST(FormantTrackCsv, ReadsBackWhatItWrites) {
+    FormantTrack tr;
+    tr.max_formants = 3;
+    tr.frames = {{0.01, 61.5, 0, {{500, 80}, {1500, 90}, {2500, 100}}},
+                 {0.02, -std::numeric_limits<double>::infinity(), 0, {}},
+                 {0.03, 58.25, 0, {{510, 81}}}};
+    const FormantTrack back = parseFormantTrackCsv(formatFormantTrackCsv(tr), "t.csv");
+    ASSERT_EQ(back.frames.size(), 3u);
+    EXPECT_EQ(back.max_formants, 3);
+    EXPECT_DOUBLE_EQ(back.x1_s, 0.01);
+    EXPECT_DOUBLE_EQ(back.dx_s, 0.01);
+    for (size_t k = 0; k < 3; ++k) {
+        EXPECT_DOUBLE_EQ(back.frames[k].time_s, tr.frames[k].time_s);
+        EXPECT_EQ(back.frames[k].intensity_db, tr.frames[k].intensity_db);
+        ASSERT_EQ(back.frames[k].formants.size(), tr.frames[k].formants.size());
+        for (size_t i = 0; i < tr.frames[k].formants.size(); ++i) {
+            EXPECT_DOUBLE_EQ(back.frames[k].formants[i].frequency_hz, tr.frames[k].formants[i].frequency_hz);
+            EXPECT_DOUBLE_EQ(back.frames[k].formants[i].bandwidth_hz, tr.frames[k].formants[i].bandwidth_hz);
+        }
+    }
+    try {
+        parseFormantTrackCsv("time_s,intensity_db,F1_hz,B1_hz\n0.01,60,500,80\n0.02,60,x,80\n", "bad.csv");
+        ADD_FAILURE() << "no error";
+    } catch (const glossa::InputError& e) { EXPECT_EQ(e.line(), 3); }
+    EXPECT_THROW(parseFormantTrackCsv("time_s,intensity_db,F1_hz,B1_hz\n0.02,60,500,80\n0.01,60,500,80\n", "t.csv"),
+                 glossa::InputError);
+}
