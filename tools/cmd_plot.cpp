@@ -44,7 +44,7 @@ void svgToPng(const std::string& svg, const std::string& png) {
 
 std::string figure(const PlotOptions& o) {
     const int modes = !o.wav.empty() + !o.areas.empty() + !o.motion.empty() + !o.compare.empty();
-    if (modes != 1) throw InputError("glossa plot", 0, "give exactly one of --wav, --areas, --motion, --compare");
+    if (modes != 1) throw InputError("plot", 0, "give exactly one of --wav, --areas, --motion, --compare");
     if (!o.formants.empty() && o.wav.empty()) throw InputError(o.formants, 0, "--formants goes with --wav");
     auto title = [&](const std::string& fallback) { return o.title.empty() ? fallback : o.title; };
     if (!o.wav.empty()) {
@@ -64,7 +64,7 @@ std::string figure(const PlotOptions& o) {
     if (!o.motion.empty()) return motionFigureSvg(o.motion, title(o.motion));
     if (o.textgrids.size() != 2)
         throw InputError(o.compare[0], 0, "--compare needs each render's TextGrid: --textgrid T1 T2");
-    if (!o.labels.empty() && o.labels.size() != 2) throw InputError("glossa plot", 0, "--labels takes two labels");
+    if (!o.labels.empty() && o.labels.size() != 2) throw InputError("--labels", 0, "takes two labels");
     const biomech::TongueModel model = biomech::readTongueModel(o.model);
     const auto surf = biomech::findTongueSurface(model.mesh);
     const SurfaceMotion a = readSurfaceMotion(o.compare[0], surf, readIntervals(o.textgrids[0]));

@@ -18,7 +18,8 @@ done
 valid() {  # SVG file: well-formed, an <svg> root, converts to PNG
   xmllint --noout "$1" 2>"$T/xml.err" || { bad "$1: not well-formed XML: $(head -2 "$T/xml.err")"; return; }
   [ "$(xmllint --xpath 'local-name(/*)' "$1")" = svg ] || { bad "$1: root is not <svg>"; return; }
-  rsvg-convert -f png -o "$1.png" "$1" 2>"$T/rsvg.err" && [ -s "$1.png" ] || { bad "$1: rsvg-convert: $(cat "$T/rsvg.err")"; return; }
+  rsvg-convert -f png -o "$1.png" "$1" 2>"$T/rsvg.err" && [ -s "$1.png" ] && [ ! -s "$T/rsvg.err" ] \
+    || { bad "$1: rsvg-convert: $(cat "$T/rsvg.err")"; return; }
   ok
 }
 has() {  # file, fixed string, what

@@ -3,7 +3,7 @@
 // package beyond Node itself. Usage: node test_viewer.mjs VIEW.html SOUND.wav SCREENSHOT.png
 // Checks: no console errors or exceptions; no request leaves the page (offline); the audio
 // element's duration is the WAV's; the tract and area drawings at two times differ; the
-// keyboard and the speed control act on the audio; the tract canvas shows tongue and walls and
+// keyboard (arrows, space: play and pause) and the speed control act on the audio; the tract canvas shows tongue and walls and
 // the spectrogram canvas shows the spectrogram; writes a screenshot of the page.
 import { spawn } from "node:child_process";
 import { readFileSync, writeFileSync } from "node:fs";
@@ -122,7 +122,7 @@ try {
   // The keyboard: → one frame later; ↓ slower; space plays.
   const key = async (key, code) => {
     for (const type of ["keyDown", "keyUp"])
-      await send("Input.dispatchKeyEvent", { type, key, code, windowsVirtualKeyCode: { ArrowRight: 39, ArrowDown: 40, " ": 32 }[key] }, s);
+      await send("Input.dispatchKeyEvent", { type, key, code, windowsVirtualKeyCode: { ArrowRight: 39, ArrowDown: 40, " ": 32 }[key], text: key === " " ? " " : undefined }, s);
   };
   const t0 = (await run("at(0.2)")).t;
   await key("ArrowRight", "ArrowRight");
@@ -131,7 +131,17 @@ try {
   for (let i = 0; i < 12; ++i) await key("ArrowDown", "ArrowDown");
   const rate = await run(`document.getElementById("audio").playbackRate`);
   if (Math.abs(rate - 0.1) > 1e-9) fail(`↓ ×12: playbackRate ${rate}, expected 0.1 (the slowest)`);
-  console.log(JSON.stringify({ duration, expected, tongue, walls, surface, greys, t0, t1, rate }));
+  // Space plays (at 0.1×, from 0.2 s) and the clock moves the drawing; space again pauses.
+  const before = await run("at(0.2)");
+  await key(" ", "Space");
+  const playing = await run(`new Promise((ok) => setTimeout(() => { const a = document.getElementById("audio");
+      ok({ paused: a.paused, t: a.currentTime, tract: document.getElementById("tract").toDataURL() }); }, 600))`);
+  if (playing.paused || !(playing.t > 0.2)) fail(`space: paused ${playing.paused}, time ${playing.t} s`);
+  if (playing.tract === before.tract) fail("playing did not redraw the tract");
+  await key(" ", "Space");
+  const paused = await run(`new Promise((ok) => setTimeout(() => ok(document.getElementById("audio").paused), 100))`);
+  if (!paused) fail("space again did not pause");
+  console.log(JSON.stringify({ duration, expected, tongue, walls, surface, greys, t0, t1, rate, played_to: playing.t }));
   await run("at(0.31)");
   const png = await send("Page.captureScreenshot", { format: "png", captureBeyondViewport: true }, s);
   writeFileSync(shot, Buffer.from(png.data, "base64"));
