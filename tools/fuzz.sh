@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 parallel_runs=2
-targets=(score areas csv targets model suite audio jobs)
+targets=(score areas csv targets model suite audio jobs formants)
 if [ "${1:-}" = --ci ]; then
   seconds=$(( 240 * parallel_runs / ${#targets[@]} )); [ $seconds -gt 30 ] && seconds=30
 else
@@ -33,6 +33,7 @@ seeds() {  # target → folders and files of seeds
     suite)   echo tests/acoustic $M/suite ;;
     audio)   echo tests/fuzz/seeds/audio ;;
     jobs)    echo tools/examples $M/jobs ;;
+    formants) echo tests/fuzz/seeds/formants ;;
   esac
 }
 
