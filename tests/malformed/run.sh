@@ -27,9 +27,10 @@ run_reader() {  # reader file
     suite)    glossa check "$2" --junit "$S/o/out.xml" ;;
     audio)    glossa formants "$2" -o "$S/o/out.csv" ;;
     jobs)     glossa batch "$2" ;;
+    formants) glossa plot --wav "$S/h/plot.wav" --formants "$2" -o "$S/o/out.svg" --png "$S/o/out.png" ;;
   esac
 }
-outputs() { echo out.wav out.tg out.f out.spec out.csv out.c out.svg out.xml; }
+outputs() { echo out.wav out.tg out.f out.spec out.csv out.c out.svg out.xml out.png; }
 
 # One run: exit 2, one line on stderr naming FILE:LINE, and the folder unchanged.
 expect_error() {  # reader file line label
@@ -56,6 +57,8 @@ check_case() {  # reader file line
   [ $ok -eq 0 ] && pass=$((pass+1))
 }
 
+# The sound `plot --formants` draws the formants over (in h/: not an output).
+glossa tube "$HERE/../../acoustics/examples/two_tube_a.csv" -o "$S/h/plot.wav" --duration 0.1 --no-noise || bad "making a WAV"
 while read -r reader file line; do
   case $reader in ''|\#*) continue ;; esac
   if [ "$reader" = areas ]; then  # both readers of area functions
@@ -66,7 +69,7 @@ while read -r reader file line; do
 done <"$HERE/cases.tsv"
 
 # Missing files and directories, for every reader (line 0).
-for reader in score transfer tube commands model targets suite audio jobs; do
+for reader in score transfer tube commands model targets suite audio jobs formants; do
   check_case $reader "$S/nowhere/missing.file" 0
   mkdir -p "$S/dir.in"; check_case $reader "$S/dir.in" 0
 done
