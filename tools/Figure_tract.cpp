@@ -120,6 +120,9 @@ SurfaceMotion readSurfaceMotion(const std::string& path, const biomech::TongueSu
     const size_t n = surf.contour.size();
     for (size_t i = 0; i < t.rows.size(); ++i) {
         const auto& r = t.rows[i];
+        if (r[1] < 0 || r[1] >= static_cast<double>(n))
+            throw InputError(path, t.row_lines[i],
+                             "point must be 0…" + std::to_string(n - 1) + " (the model's surface)");
         if (r[1] == 0) {
             if (!m.time_s.empty() && (m.surface_mm.back().size() != n || r[0] <= m.time_s.back()))
                 throw InputError(path, t.row_lines[i],

@@ -18,6 +18,8 @@ done
 valid() {  # SVG file: well-formed, an <svg> root, converts to PNG
   xmllint --noout "$1" 2>"$T/xml.err" || { bad "$1: not well-formed XML: $(head -2 "$T/xml.err")"; return; }
   [ "$(xmllint --xpath 'local-name(/*)' "$1")" = svg ] || { bad "$1: root is not <svg>"; return; }
+  ! grep -oE '(https?|ftp)://[^"]*' "$1" | grep -vqE '^http://www\.w3\.org/(2000/svg|1999/xlink)$' \
+    || { bad "$1: refers to the network"; return; }
   rsvg-convert -f png -o "$1.png" "$1" 2>"$T/rsvg.err" && [ -s "$1.png" ] && [ ! -s "$T/rsvg.err" ] \
     || { bad "$1: rsvg-convert: $(cat "$T/rsvg.err")"; return; }
   ok
