@@ -88,13 +88,14 @@ std::string spectrogramFigureSvg(const acoustics::Spectrogram& sg, const acousti
 }
 
 std::string areaFigureSvg(const acoustics::AreaFunctionSequence& seq, const std::string& title) {
-    // Each frame resampled onto 0.25-mm steps of distance from the glottis (nothing beyond its lips).
+    // Each frame resampled onto 0.5-mm steps of distance from the glottis (nothing beyond its lips;
+    // the sections are 2–4 mm long, and the PNG is uncompressed).
     double longest_m = 0, largest_m2 = 0;
     for (const auto& a : seq.frames) {
         longest_m = std::max(longest_m, a.totalLength_m());
         for (double v : a.area_m2) largest_m2 = std::max(largest_m2, v);
     }
-    const double step_m = 0.25e-3;
+    const double step_m = 0.5e-3;
     const int rows = std::max(1, static_cast<int>(std::ceil(longest_m / step_m)));
     const int cols = static_cast<int>(seq.frames.size());
     Image im{cols, rows, 3, std::vector<uint8_t>(static_cast<size_t>(cols) * rows * 3, 255)};
