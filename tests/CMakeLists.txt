@@ -18,6 +18,7 @@ add_executable(test_acoustics
   acoustics/test_formant_tracking.cpp
   acoustics/test_midsagittal.cpp
   acoustics/test_sound_parts.cpp
+  acoustics/test_spectrogram.cpp
 )
 target_link_libraries(test_acoustics PRIVATE glossa_test_support glossa_acoustics GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_acoustics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -53,6 +54,11 @@ add_test(NAME regression_suite COMMAND glossa check ${CMAKE_CURRENT_SOURCE_DIR}/
 
 add_test(NAME cli_contracts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:glossa>
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+
+# Figures (SVG, PNG) and the HTML viewer in headless Chromium.
+add_test(NAME figures_and_viewer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_figures.sh $<TARGET_FILE:glossa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(figures_and_viewer PROPERTIES TIMEOUT 300)
 
 # `cmake --install` to a fresh prefix: the installed glossa finds its data and renders anywhere.
 add_test(NAME install_renders_from_any_directory
