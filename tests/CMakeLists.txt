@@ -55,6 +55,12 @@ add_test(NAME regression_suite COMMAND glossa check ${CMAKE_CURRENT_SOURCE_DIR}/
 add_test(NAME cli_contracts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:glossa>
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
+# Bad input of every reader (tests/malformed/cases.tsv), `glossa batch`, and the cluster recipes.
+add_test(NAME malformed_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:glossa>)
+add_test(NAME batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.sh $<TARGET_FILE:glossa>)
+add_test(NAME cluster_recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cluster.sh $<TARGET_FILE:glossa>)
+set_tests_properties(malformed_inputs batch cluster_recipes PROPERTIES TIMEOUT 600)
+
 # Figures (SVG, PNG) and the HTML viewer in headless Chromium.
 add_test(NAME figures_and_viewer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_figures.sh $<TARGET_FILE:glossa> ${CMAKE_SOURCE_DIR})

@@ -30,8 +30,9 @@ fi
 if [ "${GLOSSA_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON -DGLOSSA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
-  # Under the sanitizers (≈ 10× slower) the CLI contracts that render are left out too.
-  (cd build-asan && GLOSSA_CLI_QUICK=1 ctest --output-on-failure -j"$jobs" -E "$long")
+  # Under the sanitizers (≈ 10× slower) the CLI contracts that render are left out too, and the
+  # batch and cluster tests (40 renders; their job reader is fuzzed under ASan below).
+  (cd build-asan && GLOSSA_CLI_QUICK=1 ctest --output-on-failure -j"$jobs" -E "$long|^batch$|cluster_recipes")
 fi
 # Every reader under libFuzzer (clang), 30 s each, two at a time (tools/fuzz.sh; longer runs: docs/robustness.md).
 if [ "${GLOSSA_SKIP_FUZZ:-0}" != 1 ]; then
