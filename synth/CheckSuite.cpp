@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "glossa/CsvTable.h"
+#include "glossa/DurationLimit.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/Sound_to_Formant.h"
 #include "glossa/biomech/TongueModel.h"
@@ -210,6 +211,19 @@ std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& s
         }
     }
     if (!out.empty()) out.front().seconds = seconds;
+    return out;
+}
+
+std::vector<scores::Score> readCheckScores(const CheckSuite& suite, const scores::TargetTable& targets,
+                                           double max_duration_s) {
+    std::vector<scores::Score> out;
+    for (const auto& c : suite.cases) {
+        out.push_back(scores::readScore(c.score));
+        scores::requireTargets(out.back(), targets);
+        const scores::Score& sc = out.back();
+        requireDuration(sc.file, sc.segments.back().line, sc.duration_s() / c.rate, max_duration_s,
+                        "the score, after the rate,");
+    }
     return out;
 }
 

@@ -46,14 +46,8 @@ Runner addCheckCommand(CLI::App& app) {
         const synth::CheckSuite suite = synth::readCheckSuite(opt->suite);
         const scores::TargetTable targets = scores::readTargetTable(opt->targets);
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
-        std::vector<scores::Score> scores_of_cases;
-        for (const auto& c : suite.cases) {
-            scores_of_cases.push_back(scores::readScore(c.score));
-            scores::requireTargets(scores_of_cases.back(), targets);
-            const scores::Score& sc = scores_of_cases.back();
-            requireDuration(sc.file, sc.segments.back().line, sc.duration_s() / c.rate, kDefaultMaxDuration_s,
-                            "the score, after the rate,");
-        }
+        const std::vector<scores::Score> scores_of_cases =
+            synth::readCheckScores(suite, targets, kDefaultMaxDuration_s);
         // 2. Each case rendered and measured.
         std::vector<synth::CheckResult> all;
         int passed = 0, failed = 0;

@@ -108,14 +108,7 @@ py::list check(const std::string& suite_path, py::object model_arg, py::object t
     const synth::CheckSuite suite = synth::readCheckSuite(suite_path);
     const scores::TargetTable targets = targetsOf(targets_arg);
     const std::shared_ptr<biomech::TongueModel> model = modelOf(model_arg);
-    std::vector<scores::Score> scores_of_cases;
-    for (const auto& c : suite.cases) {
-        scores_of_cases.push_back(scores::readScore(c.score));
-        scores::requireTargets(scores_of_cases.back(), targets);
-        const scores::Score& sc = scores_of_cases.back();
-        requireDuration(sc.file, sc.segments.back().line, sc.duration_s() / c.rate, kDefaultMaxDuration_s,
-                        "the score, after the rate,");
-    }
+    const std::vector<scores::Score> scores_of_cases = synth::readCheckScores(suite, targets, kDefaultMaxDuration_s);
     const PythonProgress progress{progress_arg};
     py::list out;
     for (size_t i = 0; i < suite.cases.size(); ++i) {

@@ -66,6 +66,11 @@ struct TongueModel;
 
 namespace glossa::synth {
 
+// Every case's score, read and checked against the targets and the duration limit (after the
+// case's rate) before anything renders: a bad one is an InputError at its FILE:LINE.
+std::vector<scores::Score> readCheckScores(const CheckSuite& suite, const scores::TargetTable& targets,
+                                           double max_duration_s);
+
 // Renders the case's score (read and checked against the targets by the caller: the default
 // pipeline, the case's rate) and measures every expectation. A failed simulation is a
 // SimulationError. `tolerance_m`: the tongue integrator's (SimulationSettings::tolerance_m).
