@@ -227,6 +227,11 @@ std::vector<scores::Score> readCheckScores(const CheckSuite& suite, const scores
     return out;
 }
 
+std::string formatCheckLine(const CheckResult& r) {
+    return std::string(r.pass ? "PASS " : "FAIL ") + r.case_name + ": " + r.what + " = " + r.measured_text +
+           ", expected " + r.expected;
+}
+
 std::string formatJUnit(const std::string& suite_name, const std::vector<CheckResult>& results) {
     auto esc = [](const std::string& s) {
         std::string o;

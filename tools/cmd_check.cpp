@@ -55,8 +55,7 @@ Runner addCheckCommand(CLI::App& app) {
             const auto& c = suite.cases[i];
             if (::isatty(2)) std::fprintf(stderr, "check: rendering '%s'…\r", c.name.c_str());
             for (const auto& r : synth::runCheckCase(c, scores_of_cases[i], targets, model, 1e-3 * opt->tolerance_mm)) {
-                std::printf("%s %s: %s = %s, expected %s\n", r.pass ? "PASS" : "FAIL", r.case_name.c_str(),
-                            r.what.c_str(), r.measured_text.c_str(), r.expected.c_str());
+                std::printf("%s\n", synth::formatCheckLine(r).c_str());
                 (r.pass ? passed : failed)++;
                 all.push_back(r);
             }

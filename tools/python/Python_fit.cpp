@@ -123,8 +123,7 @@ py::list check(const std::string& suite_path, py::object model_arg, py::object t
             f["measured"] = r.measured;
             f["measured_text"] = r.measured_text;
             f["expected"] = r.expected;
-            f["line"] = std::string(r.pass ? "PASS " : "FAIL ") + r.case_name + ": " + r.what + " = " +
-                        r.measured_text + ", expected " + r.expected;  // as `glossa check` prints it
+            f["line"] = synth::formatCheckLine(r);  // as `glossa check` prints it
             out.append(record(f));
         }
     }

@@ -78,6 +78,9 @@ std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& s
                                       const scores::TargetTable& targets, const biomech::TongueModel& model,
                                       double tolerance_m = biomech::SimulationSettings{}.tolerance_m);
 
+// One result as `glossa check` prints it: "PASS|FAIL case: what = measured, expected range".
+std::string formatCheckLine(const CheckResult& r);
+
 // JUnit XML (one testsuite, one testcase per expectation) for CI dashboards.
 std::string formatJUnit(const std::string& suite_name, const std::vector<CheckResult>& results);
 
