@@ -97,6 +97,13 @@ Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targ
     return sp;
 }
 
+std::vector<std::vector<acoustics::Formant>> openTractFormants(const Speech& sp) {
+    std::vector<std::vector<acoustics::Formant>> out(sp.formants.size());
+    for (size_t k = 0; k < out.size(); ++k)
+        if (sp.areas.frames[k].minArea_m2() >= acoustics::kOcclusionArea_m2) out[k] = sp.formants[k];
+    return out;
+}
+
 acoustics::FormantTrack exactFormantTrack(const Speech& sp, const SpeechSettings& s) {
     acoustics::FormantTrack tr;
     tr.max_formants = s.formant_search.max_formants;
@@ -104,11 +111,12 @@ acoustics::FormantTrack exactFormantTrack(const Speech& sp, const SpeechSettings
     tr.xmax_s = sp.sound.duration_s();
     tr.dx_s = s.simulation.frame_s;
     tr.x1_s = sp.areas.time_s.front();
+    std::vector<std::vector<acoustics::Formant>> open = openTractFormants(sp);
     for (size_t k = 0; k < sp.areas.frames.size(); ++k) {
         acoustics::FormantFrame f;
         f.time_s = sp.areas.time_s[k];
         f.intensity_db = intensityDb(sp.sound, f.time_s);
-        if (sp.areas.frames[k].minArea_m2() >= acoustics::kOcclusionArea_m2) f.formants = sp.formants[k];
+        if (k < open.size()) f.formants = std::move(open[k]);
         tr.frames.push_back(f);
     }
     return tr;

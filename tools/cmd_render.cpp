@@ -48,9 +48,7 @@ void writeFigures(const RenderOptions& opt, const synth::Speech& sp, const biome
         writeTextFileAtomically(opt.svg,
                                 tractFigureSvg(tractWalls(model), surfaceMotion(sp.frames, surf, segs), title));
     if (opt.html.empty()) return;
-    std::vector<std::vector<acoustics::Formant>> shown(sp.formants.size());  // none while the tract is closed
-    for (size_t k = 0; k < shown.size(); ++k)
-        if (sp.areas.frames[k].minArea_m2() >= acoustics::kOcclusionArea_m2) shown[k] = sp.formants[k];
+    const std::vector<std::vector<acoustics::Formant>> shown = synth::openTractFormants(sp);
     ViewerInput in;
     in.title = title;
     in.wav_bytes = readTextFile(opt.wav);

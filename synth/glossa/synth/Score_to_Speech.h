@@ -46,6 +46,10 @@ acoustics::SourceControls sourceControls(const scores::Articulation& a);
 Speech scoreToSpeech(const scores::Score& score, const scores::TargetTable& targets, const biomech::TongueModel& model,
                      const SpeechSettings& settings, const std::function<void(const char*, double)>& progress = {});
 
+// The exact formants of each frame (step 5), none where the tract is closed (an area below the
+// occlusion threshold): what a track shows.
+std::vector<std::vector<acoustics::Formant>> openTractFormants(const Speech& speech);
+
 // The exact formants of each frame (step 5) as a track with `glossa formants`'s columns: the
 // frame times, the intensity of the sound within ±12.5 ms (dB re (20 µPa)²), no formants where
 // the tract is closed (an area below the occlusion threshold). `glossa render --formants`.
