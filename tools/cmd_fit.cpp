@@ -89,15 +89,14 @@ int runClosureFit(const FitOptions& opt) {
     if (stop != "k" && stop != "g")
         throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + opt.vowel + "'");
     const scores::TargetTable table = scores::readTargetTable(opt.targets);
-    const std::string from = opt.start.empty() ? stop : scores::canonicalPhoneme(opt.start);
-    if (!table.phonemes.count(from)) throw InputError(opt.targets, 0, "no entry '" + from + "' to start from");
+    const scores::PhonemeTarget& from = scores::startEntry(table, stop, opt.start);
     const biomech::TongueModel model = biomech::readTongueModel(opt.model);
     synth::ClosureFitSettings s;
     if (!opt.muscles.empty()) s.muscles = muscleList(opt.muscles, model);
     s.max_evaluations = opt.max_evaluations == FitOptions{}.max_evaluations ? s.max_evaluations : opt.max_evaluations;
     s.tolerance_m = 1e-3 * opt.tolerance_mm;
     const bool tty = ::isatty(2);
-    const synth::ClosureFit r = synth::fitClosure(table.at(from), model, s, [&](int n, double cost) {
+    const synth::ClosureFit r = synth::fitClosure(from, model, s, [&](int n, double cost) {
         if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
     });
     if (tty) std::fprintf(stderr, "\n");
@@ -108,7 +107,7 @@ int runClosureFit(const FitOptions& opt) {
         command += " --max-evaluations " + std::to_string(s.max_evaluations);
     if (opt.tolerance_mm != FitOptions{}.tolerance_mm) command += " --tolerance " + toleranceText(opt.tolerance_mm);
     // The stop's lips, glottis and aspiration from the start entry (/k/'s when it starts from a vowel).
-    const scores::PhonemeTarget& start = table.at(from).stop ? table.at(from) : table.at("k");
+    const scores::PhonemeTarget& start = from.stop ? from : table.at("k");
     scores::PhonemeTarget target = r.target;
     target.stop = true;
     target.glottis = start.glottis;
@@ -171,8 +170,7 @@ Runner addFitCommand(CLI::App& app) {
         if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g")
             throw InputError("VOWEL", 0, "'" + opt->vowel + "' is not a vowel");
         const scores::TargetTable table = scores::readTargetTable(opt->targets);
-        const std::string from = opt->start.empty() ? vowel : scores::canonicalPhoneme(opt->start);
-        if (!table.phonemes.count(from)) throw InputError(opt->targets, 0, "no entry '" + from + "' to start from");
+        const scores::PhonemeTarget& from = scores::startEntry(table, vowel, opt->start);
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
         synth::VowelFitSettings s;
         if (!opt->muscles.empty()) s.muscles = muscleList(opt->muscles, model);
@@ -182,7 +180,7 @@ Runner addFitCommand(CLI::App& app) {
         s.tolerance_m = 1e-3 * opt->tolerance_mm;
         const std::array<double, 3> t{opt->f1, opt->f2, opt->f3};
         const bool tty = ::isatty(2);
-        const synth::VowelFit r = synth::fitVowel(t, table.at(from), model, s, [&](int n, double cost) {
+        const synth::VowelFit r = synth::fitVowel(t, from, model, s, [&](int n, double cost) {
             if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
         });
         if (tty) std::fprintf(stderr, "\n");

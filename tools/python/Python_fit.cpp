@@ -24,9 +24,7 @@ py::dict lambda_mm(const scores::PhonemeTarget& t) {
 
 // The start entry (the phoneme's own by default), as `glossa fit` looks it up.
 const scores::PhonemeTarget& startOf(const scores::TargetTable& table, const std::string& phoneme, py::handle start) {
-    const std::string from = start.is_none() ? phoneme : scores::canonicalPhoneme(start.cast<std::string>());
-    if (!table.phonemes.count(from)) throw InputError(table.file, 0, "no entry '" + from + "' to start from");
-    return table.at(from);
+    return scores::startEntry(table, phoneme, start.is_none() ? std::string() : start.cast<std::string>());
 }
 
 py::object fitClosure(const std::string& stop, const scores::TargetTable& table, py::handle start,
