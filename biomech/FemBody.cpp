@@ -23,15 +23,6 @@ Eigen::Matrix<double, 4, 2> shapeDerivatives(double xi, double eta) {
     return d;
 }
 
-// δF (4: index 2i+J) = Bm · δx (8: index 2a+i).
-Eigen::Matrix<double, 4, 8> gradientOperator(const Eigen::Matrix<double, 4, 2>& dN) {
-    Eigen::Matrix<double, 4, 8> B = Eigen::Matrix<double, 4, 8>::Zero();
-    for (int a = 0; a < 4; ++a)
-        for (int i = 0; i < 2; ++i)
-            for (int J = 0; J < 2; ++J) B(2 * i + J, 2 * a + i) = dN(a, J);
-    return B;
-}
-
 }  // namespace
 
 int sparseSlot(const SparseMatrix& m, int row, int col) {
@@ -101,11 +92,13 @@ FemBody::FemBody(Mesh mesh, Material material) : mesh_(std::move(mesh)), materia
     // is linear in the moduli, so the rest tangent of any stiffening is Σ_e s_e·K₀,e.
     SparseMatrix k = pattern_;
     Vector f(dofs()), x0 = referencePositions();
+    ElementPass tangent;
+    tangent.tangent = &k;
     for (int e = 0; e < ne; ++e) {
         for (int i : data_[e].slot) k.valuePtr()[i] = 0;
         f.setZero();
-        const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x0, f, &k, nullptr)
-                                                             : element<LinearLaw>(e, x0, f, &k, nullptr);
+        const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x0, f, tangent, nullptr)
+                                                             : element<LinearLaw>(e, x0, f, tangent, nullptr);
         if (!ok) throw std::invalid_argument("element " + std::to_string(e) + " is inverted in the rest mesh");
         for (int i = 0; i < 64; ++i) data_[e].rest_tangent[i] = k.valuePtr()[data_[e].slot[i]];
         for (int i : data_[e].slot) k.valuePtr()[i] = 0;
@@ -113,15 +106,10 @@ FemBody::FemBody(Mesh mesh, Material material) : mesh_(std::move(mesh)), materia
 }
 
 bool FemBody::materialTangent(const Vector& x, SparseMatrix& K) const {
-    if (K.nonZeros() != pattern_.nonZeros()) K = pattern_;
-    std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
-    Vector f = Vector::Zero(dofs());
-    for (int e = 0; e < mesh_.elementCount(); ++e) {
-        const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x, f, &K, nullptr, true)
-                                                             : element<LinearLaw>(e, x, f, &K, nullptr, true);
-        if (!ok) return false;
-    }
-    return true;
+    Vector f;
+    ElementPass pass;
+    pass.material_tangent = &K;
+    return elements(x, f, pass, nullptr, nullptr);
 }
 
 void FemBody::restTangent(SparseMatrix& K) const {
@@ -144,38 +132,76 @@ void FemBody::setStiffening(const std::vector<double>& factor) {
     stiffening_ = factor;
 }
 
+namespace {
+
+// The material part of a tangent, A_mat = A − δ_ik·S_JL (S = F⁻¹P, the second Piola–Kirchhoff
+// stress; Bathe 1996, §6.2.3): the initial-stress part removed, which is indefinite under
+// compression. Index 2i+J as in Hyperelastic.h.
+Tangent materialPart(const Tangent& A, const Matrix2& F, const Matrix2& P) {
+    const Matrix2 S = F.inverse() * P;
+    Tangent a = A;
+    for (int i = 0; i < 2; ++i)
+        for (int J = 0; J < 2; ++J)
+            for (int L = 0; L < 2; ++L) a(2 * i + J, 2 * i + L) -= S(J, L);
+    return a;
+}
+
+// A:Ḟ, the stress rate of a deformation rate: (A:Ḟ)_iJ = Σ_kL A_(iJ)(kL)·Ḟ_kL.
+Matrix2 contract(const Tangent& A, const Matrix2& Fdot) {
+    Matrix2 out;
+    for (int i = 0; i < 2; ++i)
+        for (int J = 0; J < 2; ++J) {
+            double s = 0;
+            for (int k = 0; k < 2; ++k)
+                for (int L = 0; L < 2; ++L) s += A(2 * i + J, 2 * k + L) * Fdot(k, L);
+            out(i, J) = s;
+        }
+    return out;
+}
+
+// ke += w·Bᵀ·A·B with B the gradient operator (δF_iJ = Σ_a ∂N_a/∂X_J·δx_a,i), exploiting its
+// structure: T = A·B (4×8), then ke_(2a+i),c = Σ_J ∂N_a/∂X_J·T_(2i+J),c.
+void addGradientProduct(const Eigen::Matrix<double, 4, 2>& dN, const Tangent& A, double w,
+                        Eigen::Matrix<double, 8, 8>& ke) {
+    Eigen::Matrix<double, 4, 8> T;
+    for (int r = 0; r < 4; ++r)
+        for (int b = 0; b < 4; ++b)
+            for (int k = 0; k < 2; ++k) T(r, 2 * b + k) = A(r, 2 * k) * dN(b, 0) + A(r, 2 * k + 1) * dN(b, 1);
+    for (int a = 0; a < 4; ++a)
+        for (int i = 0; i < 2; ++i) ke.row(2 * a + i) += w * (dN(a, 0) * T.row(2 * i) + dN(a, 1) * T.row(2 * i + 1));
+}
+
+}  // namespace
+
 template <class Law>
-bool FemBody::element(int e, const Vector& x, Vector& f, SparseMatrix* K, double* energy, bool material_only) const {
+bool FemBody::element(int e, const Vector& x, Vector& f, const ElementPass& pass, double* energy) const {
     const ElementData& d = data_[e];
     const auto& q = mesh_.quads[e];
-    Eigen::Matrix<double, 2, 4> xe;
+    const bool viscous = pass.velocity && pass.viscosity_s > 0;
+    const bool needs_tangent = pass.tangent || pass.material_tangent || viscous;
+    Eigen::Matrix<double, 2, 4> xe, ve = Eigen::Matrix<double, 2, 4>::Zero();
     for (int a = 0; a < 4; ++a) xe.col(a) = x.segment<2>(2 * q[a]);
+    if (viscous)
+        for (int a = 0; a < 4; ++a) ve.col(a) = pass.velocity->segment<2>(2 * q[a]);
     const double s = stiffening_[e];
     Eigen::Matrix<double, 8, 1> fe = Eigen::Matrix<double, 8, 1>::Zero();
-    Eigen::Matrix<double, 8, 8> ke = Eigen::Matrix<double, 8, 8>::Zero();
+    Eigen::Matrix<double, 8, 8> ke = Eigen::Matrix<double, 8, 8>::Zero(), kme = Eigen::Matrix<double, 8, 8>::Zero();
     auto integrate = [&](const Point& p, bool volumetric) {
         const Matrix2 F = xe * p.dN;
         if (!(F.determinant() > 0)) return false;
-        const bool tangent = K != nullptr;
-        const StressTangent st = volumetric ? Law::vol(F, s, material_, tangent) : Law::iso(F, s, material_, tangent);
-        // f_a,i = w·P_iJ·∂N_a/∂X_J; the 4×8 operator B is needed for the tangent only.
-        const Eigen::Matrix<double, 2, 4> fa = p.weight * st.P * p.dN.transpose();
-        for (int a = 0; a < 4; ++a) fe.segment<2>(2 * a) += fa.col(a);
-        if (K) {
-            const Eigen::Matrix<double, 4, 8> B = gradientOperator(p.dN);
-            if (material_only) {
-                // A = A_mat + δ_ik·S_JL: remove the initial-stress part (S = F⁻¹P, the second
-                // Piola–Kirchhoff stress; Bathe 1996, §6.2.3), which is indefinite under compression.
-                const Matrix2 S = F.inverse() * st.P;
-                Tangent a = st.A;
-                for (int i = 0; i < 2; ++i)
-                    for (int J = 0; J < 2; ++J)
-                        for (int L = 0; L < 2; ++L) a(2 * i + J, 2 * i + L) -= S(J, L);
-                ke.noalias() += p.weight * B.transpose() * a * B;
-            } else {
-                ke.noalias() += p.weight * B.transpose() * st.A * B;
-            }
+        const StressTangent st =
+            volumetric ? Law::vol(F, s, material_, needs_tangent) : Law::iso(F, s, material_, needs_tangent);
+        Matrix2 P = st.P;
+        if (viscous || pass.material_tangent) {
+            const Tangent amat = materialPart(st.A, F, st.P);
+            // The viscous stress β·A_mat:Ḟ, Ḟ = v_e·∂N/∂X: its nodal forces are β·K_mat·v.
+            if (viscous) P += pass.viscosity_s * contract(amat, ve * p.dN);
+            if (pass.material_tangent) addGradientProduct(p.dN, amat, p.weight, kme);
         }
+        if (pass.tangent) addGradientProduct(p.dN, st.A, p.weight, ke);
+        // f_a,i = w·P_iJ·∂N_a/∂X_J.
+        const Eigen::Matrix<double, 2, 4> fa = p.weight * P * p.dN.transpose();
+        for (int a = 0; a < 4; ++a) fe.segment<2>(2 * a) += fa.col(a);
         if (energy) *energy += p.weight * st.energy;
         return true;
     };
@@ -183,23 +209,27 @@ bool FemBody::element(int e, const Vector& x, Vector& f, SparseMatrix* K, double
         if (!integrate(p, false)) return false;
     if (!integrate(d.centre, true)) return false;
     for (int r = 0; r < 8; ++r) f[2 * q[r / 2] + r % 2] += fe[r];
-    if (K) {
+    auto scatter = [&](SparseMatrix* K, const Eigen::Matrix<double, 8, 8>& m) {
+        if (!K) return;
         double* values = K->valuePtr();
         for (int r = 0; r < 8; ++r)
-            for (int c = 0; c < 8; ++c) values[d.slot[8 * r + c]] += ke(r, c);
-    }
+            for (int c = 0; c < 8; ++c) values[d.slot[8 * r + c]] += m(r, c);
+    };
+    scatter(pass.tangent, ke);
+    scatter(pass.material_tangent, kme);
     return true;
 }
 
-bool FemBody::internalForces(const Vector& x, Vector& f, SparseMatrix* K, int* inverted) const {
+bool FemBody::elements(const Vector& x, Vector& f, const ElementPass& pass, double* energy, int* inverted) const {
     f.setZero(dofs());
-    if (K) {
-        if (K->nonZeros() != pattern_.nonZeros()) *K = pattern_;
-        std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
-    }
+    for (SparseMatrix* K : {pass.tangent, pass.material_tangent})
+        if (K) {
+            if (K->nonZeros() != pattern_.nonZeros()) *K = pattern_;
+            std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
+        }
     for (int e = 0; e < mesh_.elementCount(); ++e) {
-        const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x, f, K, nullptr)
-                                                             : element<LinearLaw>(e, x, f, K, nullptr);
+        const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x, f, pass, energy)
+                                                             : element<LinearLaw>(e, x, f, pass, energy);
         if (!ok) {
             if (inverted) *inverted = e;
             return false;
@@ -208,16 +238,14 @@ bool FemBody::internalForces(const Vector& x, Vector& f, SparseMatrix* K, int* i
     return true;
 }
 
+bool FemBody::internalForces(const Vector& x, Vector& f, const ElementPass& pass, int* inverted) const {
+    return elements(x, f, pass, nullptr, inverted);
+}
+
 double FemBody::strainEnergy(const Vector& x) const {
-    Vector f(dofs());
-    f.setZero();
+    Vector f;
     double energy = 0;
-    for (int e = 0; e < mesh_.elementCount(); ++e) {
-        const bool ok = material_.law == Material::Law::yeoh ? element<YeohLaw>(e, x, f, nullptr, &energy)
-                                                             : element<LinearLaw>(e, x, f, nullptr, &energy);
-        if (!ok) return INFINITY;
-    }
-    return energy;
+    return elements(x, f, ElementPass{}, &energy, nullptr) ? energy : INFINITY;
 }
 
 Vector FemBody::lumpedMass() const {

@@ -39,30 +39,46 @@ TongueDynamics::TongueDynamics(const TongueModel& model, const ForceSettings& fo
         for (SparseMatrix::InnerIterator it(fp, c); it; ++it)
             fem_slot_.push_back(sparseSlot(pattern_, it.row(), it.col()));
     for (int d = 0; d < dofs; ++d) diag_slot_.push_back(sparseSlot(pattern_, d, d));
-    // N's pattern on the free dofs: the joint pattern and every fibre's dofs × dofs block.
-    std::vector<Eigen::Triplet<double>> reduced;
+    // The bordered Newton matrix (TongueDynamics.h): N₀ on the free dofs in the joint pattern,
+    // and per fibre f the column g_f and the row q_fᵀ on its free dofs, −1 on the diagonal.
+    const int n = unknowns();
+    const std::vector<std::vector<int>> fibres = forces_.fiberDofs();
+    const int size = n + static_cast<int>(fibres.size());
+    std::vector<Eigen::Triplet<double>> bordered;
     for (int c = 0; c < pattern_.outerSize(); ++c)
         for (SparseMatrix::InnerIterator it(pattern_, c); it; ++it)
             if (free_index_[it.row()] >= 0 && free_index_[c] >= 0)
-                reduced.emplace_back(free_index_[it.row()], free_index_[c], 0.0);
-    for (const auto& dofs_f : forces_.fiberDofs())
-        for (int a : dofs_f)
-            for (int b : dofs_f)
-                if (free_index_[a] >= 0 && free_index_[b] >= 0)
-                    reduced.emplace_back(free_index_[a], free_index_[b], 0.0);
-    const int n = unknowns();
-    newton_.resize(n, n);
-    newton_.setFromTriplets(reduced.begin(), reduced.end());
+                bordered.emplace_back(free_index_[it.row()], free_index_[c], 0.0);
+    for (int k = 0; k < n; ++k) bordered.emplace_back(k, k, 0.0);
+    for (size_t f = 0; f < fibres.size(); ++f) {
+        const int row = n + static_cast<int>(f);
+        bordered.emplace_back(row, row, 0.0);
+        for (int dof : fibres[f])
+            if (free_index_[dof] >= 0) {
+                bordered.emplace_back(free_index_[dof], row, 0.0);
+                bordered.emplace_back(row, free_index_[dof], 0.0);
+            }
+    }
+    newton_.resize(size, size);
+    newton_.setFromTriplets(bordered.begin(), bordered.end());
     newton_.makeCompressed();
-    pair_slot_.assign(static_cast<size_t>(n) * n, -1);
-    for (int c = 0; c < n; ++c)
-        for (SparseMatrix::InnerIterator it(newton_, c); it; ++it)
-            pair_slot_[static_cast<size_t>(c) * n + it.row()] = static_cast<int>(&it.valueRef() - newton_.valuePtr());
     for (int c = 0; c < pattern_.outerSize(); ++c)
         for (SparseMatrix::InnerIterator it(pattern_, c); it; ++it) {
             const int fr = free_index_[it.row()], fc = free_index_[c];
-            joint_to_newton_.push_back(fr >= 0 && fc >= 0 ? pair_slot_[static_cast<size_t>(fc) * n + fr] : -1);
+            joint_to_newton_.push_back(fr >= 0 && fc >= 0 ? sparseSlot(newton_, fr, fc) : -1);
         }
+    for (int k = 0; k < n; ++k) mass_slot_.push_back(sparseSlot(newton_, k, k));
+    for (size_t f = 0; f < fibres.size(); ++f) {
+        const int row = n + static_cast<int>(f);
+        FiberSlots fs;
+        fs.diagonal = sparseSlot(newton_, row, row);
+        for (int dof : fibres[f]) {
+            const int k = free_index_[dof];
+            fs.column.push_back(k >= 0 ? sparseSlot(newton_, k, row) : -1);
+            fs.row.push_back(k >= 0 ? sparseSlot(newton_, row, k) : -1);
+        }
+        fiber_slots_.push_back(std::move(fs));
+    }
     stiffening_.assign(model.mesh.elementCount(), 1.0);
     damping_k_ = pattern_;
     d_ = {pattern_, pattern_, {}};
@@ -106,29 +122,39 @@ std::vector<double> TongueDynamics::lambdaAt(const MotorCommands& c, double t) c
 // (docs/tongue-model.md). The stiffening follows the muscle forces at the same state.
 void TongueDynamics::refreshDamping(const Vector& x, const Vector& v, const std::vector<double>& lambda) {
     Vector scratch = Vector::Zero(body_.dofs());
-    setCoefficients(x, forces_.add(x, v, lambda, scratch));
+    setStiffening(forces_.add(x, v, lambda, scratch));
+    if (!setDampingTangent(x)) throw SimulationError("the damping tangent is undefined: an element is inverted");
 }
 
 void TongueDynamics::stepAccepted(const Vector& x, const Vector& v, const std::vector<double>& lambda) {
     if (lagged_) refreshDamping(x, v, lambda);
 }
 
-bool TongueDynamics::setCoefficients(const Vector& x, const std::vector<double>& tension) {
+void TongueDynamics::setStiffening(const std::vector<double>& tension) {
     stiffening_ = forces_.stiffening(tension);
     body_.setStiffening(stiffening_);
+}
+
+bool TongueDynamics::setDampingTangent(const Vector& x) {
     if (damping_kind_ == TissueDamping::material) {
         if (!body_.materialTangent(x, kdamp_)) return false;
     } else {
         body_.restTangent(kdamp_);
     }
-    double* d = damping_k_.valuePtr();
-    std::fill(d, d + damping_k_.nonZeros(), 0.0);
-    for (size_t k = 0; k < fem_slot_.size(); ++k) d[fem_slot_[k]] += kdamp_.valuePtr()[k];
+    copyDampingTangent();
     return true;
 }
 
-// Forces first (their tensions set the stiffening and the damping tangent, unless lagged), then
-// the tissue. The Jacobian leaves out the derivatives of the stiffening and of K_mat(x)·v.
+void TongueDynamics::copyDampingTangent() {
+    double* d = damping_k_.valuePtr();
+    std::fill(d, d + damping_k_.nonZeros(), 0.0);
+    for (size_t k = 0; k < fem_slot_.size(); ++k) d[fem_slot_[k]] += kdamp_.valuePtr()[k];
+}
+
+// Forces first (their tensions set the stiffening), then the tissue. The Kelvin–Voigt damping at
+// the current state (the default) is integrated in the tissue's element pass as a viscous stress;
+// a lagged or rest damping tangent is a fixed matrix applied to v. The Jacobian leaves out the
+// derivatives of the stiffening and of K_mat(x)·v.
 bool TongueDynamics::evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda, Vector& r,
                               TongueForces::Derivatives* d, int& inverted) {
     r = Vector::Zero(body_.dofs());
@@ -137,15 +163,27 @@ bool TongueDynamics::evaluate(const Vector& x, const Vector& v, const std::vecto
         std::fill(d->dfdv.valuePtr(), d->dfdv.valuePtr() + d->dfdv.nonZeros(), 0.0);
     }
     const std::vector<double> tension = d ? forces_.add(x, v, lambda, r, *d) : forces_.add(x, v, lambda, r);
-    if (!lagged_ && !setCoefficients(x, tension)) {
-        inverted = -1;
-        body_.internalForces(x, r, nullptr, &inverted);
-        return false;
+    const Material& mat = model_.material;
+    const bool at_state = !lagged_ && damping_kind_ == TissueDamping::material;
+    if (!lagged_) {
+        setStiffening(tension);
+        if (!at_state) setDampingTangent(x);  // the rest tangent: cannot fail
+    }
+    FemBody::ElementPass pass;
+    pass.tangent = d ? &kint_ : nullptr;
+    if (at_state) {
+        pass.velocity = &v;
+        pass.viscosity_s = mat.rayleigh_stiffness_s;
+        pass.material_tangent = d ? &kdamp_ : nullptr;
     }
     Vector fint;
-    if (!body_.internalForces(x, fint, d ? &kint_ : nullptr, &inverted)) return false;
-    const Material& mat = model_.material;
-    r -= fint + mat.rayleigh_mass_per_s * mass_.cwiseProduct(v) + mat.rayleigh_stiffness_s * (damping_k_ * v);
+    if (!body_.internalForces(x, fint, pass, &inverted)) return false;
+    r -= fint + mat.rayleigh_mass_per_s * mass_.cwiseProduct(v);
+    if (at_state) {
+        if (d) copyDampingTangent();
+    } else {
+        r -= mat.rayleigh_stiffness_s * (damping_k_ * v);
+    }
     if (forces_.settings().gravity)
         for (int n = 0; n < model_.mesh.nodeCount(); ++n) r[2 * n + 1] -= 9.81 * mass_[2 * n + 1];
     if (d) {
@@ -183,19 +221,15 @@ bool TongueDynamics::jacobian(const double* y, const std::vector<double>& lambda
     const double* kv = d_.dfdv.valuePtr();
     for (size_t k = 0; k < joint_to_newton_.size(); ++k)
         if (joint_to_newton_[k] >= 0) N[joint_to_newton_[k]] -= kx[k] + c * kv[k];
-    for (int k = 0; k < n; ++k) N[pair_slot_[static_cast<size_t>(k) * n + k]] += c * c * mass_[free_dofs_[k]];
-    for (const auto& r1 : d_.low_rank) {  // + g·(dFdx + c·dFdv)ᵀ on the fibre's free dofs
-        const int m = static_cast<int>(r1.dofs.size());
-        for (int b = 0; b < m; ++b) {
-            const int fb = free_index_[r1.dofs[b]];
-            if (fb < 0) continue;
-            const double qb = r1.dFdx[b] + c * r1.dFdv[b];
-            const int* col = &pair_slot_[static_cast<size_t>(fb) * n];
-            for (int i = 0; i < m; ++i) {
-                const int fi = free_index_[r1.dofs[i]];
-                if (fi >= 0) N[col[fi]] += r1.g[i] * qb;
+    for (int k = 0; k < n; ++k) N[mass_slot_[k]] += c * c * mass_[free_dofs_[k]];
+    for (const FiberSlots& fs : fiber_slots_) N[fs.diagonal] = -1;
+    for (const auto& r1 : d_.low_rank) {  // the border: g and dFdx + c·dFdv on the fibre's free dofs
+        const FiberSlots& fs = fiber_slots_[r1.fiber];
+        for (size_t i = 0; i < r1.dofs.size(); ++i)
+            if (fs.column[i] >= 0) {
+                N[fs.column[i]] = r1.g[i];
+                N[fs.row[i]] = r1.dFdx[i] + c * r1.dFdv[i];
             }
-        }
     }
     return Eigen::Map<const Vector>(N, newton_.nonZeros()).allFinite();
 }

@@ -250,6 +250,7 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
             }
     }
     RankOne r1;
+    r1.fiber = static_cast<int>(&fd - fibers_.data());
     r1.dofs = fd.dofs;
     r1.g = g;
     r1.dFdx = dF0 * fv * (g + ml.mu_s * Hv) + F0 * dfv * Hv;

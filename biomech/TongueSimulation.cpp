@@ -25,10 +25,11 @@ struct Problem {
     TongueDynamics& dynamics;
     const MotorCommands& commands;
     Klu klu;
-    int inverted = -1;         // the last inverted element (−1: none)
-    std::string message;       // SUNDIALS' last error message
-    std::exception_ptr error;  // an exception from a callback
-    std::vector<double> b1;    // the linear solver's copy of the right-hand side's first half
+    int inverted = -1;             // the last inverted element (−1: none)
+    std::string message;           // SUNDIALS' last error message
+    std::exception_ptr error;      // an exception from a callback
+    std::vector<double> b1;        // the linear solver's copy of the right-hand side's first half
+    std::vector<double> bordered;  // its right-hand side and solution of the bordered system
     template <class F>
     int guarded(F&& f) {
         try {
@@ -77,7 +78,7 @@ Matrix operatorMatrix(SUNContext ctx) {
 }
 
 // The linear solver: J·[δx; δv] = [b₁; b₂] with J = [[c·I, −I], [P, Q]] is solved as
-// N·δx = b₂ + Q·b₁ (KLU), δv = c·δx − b₁, with the c of the last Jacobian (IDA rescales for
+// N·δx = b₂ + Q·b₁ (KLU on the bordered form of N, TongueDynamics.h), δv = c·δx − b₁, with the c of the last Jacobian (IDA rescales for
 // a changed c itself, as for any direct solver).
 SUNLinearSolver_Type solverType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 int solverSetup(SUNLinearSolver s, SUNMatrix) {
@@ -93,9 +94,11 @@ int solverSolve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, double) {
         const double* bb = N_VGetArrayPointer(b);
         p.b1.assign(bb, bb + n);  // b may alias x
         double* xx = N_VGetArrayPointer(x);
-        p.dynamics.qTimes(p.b1.data(), xx);
-        for (int k = 0; k < n; ++k) xx[k] += bb[n + k];
-        if (!p.klu.solve(xx, n)) return SUNLS_PACKAGE_FAIL_REC;
+        p.bordered.assign(p.dynamics.newtonSize(), 0.0);
+        p.dynamics.qTimes(p.b1.data(), p.bordered.data());
+        for (int k = 0; k < n; ++k) p.bordered[k] += bb[n + k];
+        if (!p.klu.solve(p.bordered.data(), p.dynamics.newtonSize())) return SUNLS_PACKAGE_FAIL_REC;
+        std::copy(p.bordered.begin(), p.bordered.begin() + n, xx);
         const double c = p.dynamics.jacobianCoefficient();
         for (int k = 0; k < n; ++k) xx[n + k] = c * xx[k] - p.b1[k];
         return 0;
@@ -180,7 +183,7 @@ std::vector<TongueFrame> TongueSimulation::run(const MotorCommands& commands, do
     Context ctx;
     NVector y = makeVector(2 * n, ctx), yp = makeVector(2 * n, ctx), atol = makeVector(2 * n, ctx),
             out = makeVector(2 * n, ctx);
-    Problem p{dynamics_, commands, {}, -1, {}, {}, {}};
+    Problem p{dynamics_, commands, {}, -1, {}, {}, {}, {}};
     // At rest, v = 0; the accelerations balance the forces there (zero for the rest posture).
     const Vector x0 = dynamics_.restPositions();
     dynamics_.gather(x0, data(y));

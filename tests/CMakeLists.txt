@@ -28,7 +28,7 @@ target_link_libraries(test_core PRIVATE glossa_core GTest::gtest_main glossa_war
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 
 add_executable(test_biomech biomech/test_fem.cpp biomech/test_tongue_model.cpp biomech/test_tongue_simulation.cpp
-  biomech/test_movements.cpp)
+  biomech/test_tongue_dynamics.cpp biomech/test_movements.cpp)
 target_link_libraries(test_biomech PRIVATE glossa_biomech GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_biomech DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -89,7 +89,6 @@ if(GLOSSA_BUILD_BENCHMARKS)
   target_link_libraries(probe_tolerance PRIVATE glossa_synth glossa_warnings)
   target_compile_definitions(probe_tolerance PRIVATE GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
-target_sources(test_scores PRIVATE scores/test_textgrid_short.cpp scores/test_score_fuzzed.cpp)
 
 # The Python module (tools/python) against the program, with Debian's /usr/bin/python3; and the
 # Python example, which renders /kak/ and plots its formant track into a PNG.

@@ -35,10 +35,24 @@ public:
     // Per-element stiffness factor (≥ 1; muscle activation stiffens tissue). Default 1.
     void setStiffening(const std::vector<double>& factor);
 
-    // Internal forces f(x) (N) and, when K is given, the tangent ∂f/∂x written into the fixed
+    // What one pass over the elements computes besides the internal forces f(x).
+    struct ElementPass {
+        // With viscosity_s = β > 0: the Kelvin–Voigt force β·K_mat(x)·v added to f, integrated
+        // as a stress β·A_mat:Ḟ at each point (no matrix assembled).
+        const Vector* velocity = nullptr;
+        double viscosity_s = 0;
+        SparseMatrix* tangent = nullptr;           // ∂f/∂x of the elastic forces
+        SparseMatrix* material_tangent = nullptr;  // K_mat(x) (see materialTangent)
+    };
+    // Internal forces f(x) (N) and what the pass asks for; the matrices written into the fixed
     // pattern. Returns false, with the element's index in *inverted, when an element has
-    // J ≤ 0 at an integration point (then f and K are not valid).
-    bool internalForces(const Vector& x, Vector& f, SparseMatrix* K, int* inverted = nullptr) const;
+    // J ≤ 0 at an integration point (then f and the matrices are not valid).
+    bool internalForces(const Vector& x, Vector& f, const ElementPass& pass, int* inverted = nullptr) const;
+    bool internalForces(const Vector& x, Vector& f, SparseMatrix* K, int* inverted = nullptr) const {
+        ElementPass pass;
+        pass.tangent = K;
+        return internalForces(x, f, pass, inverted);
+    }
     double strainEnergy(const Vector& x) const;  // J
     // The tangent at the rest configuration with the current stiffening, Σ_e s_e·K₀,e, written
     // into the pattern: the stiffness part of the tissue's damping (docs/tongue-model.md).
@@ -64,7 +78,8 @@ private:
         std::array<double, 64> rest_tangent;  // the element's tangent at rest, unit stiffening
     };
     template <class Law>
-    bool element(int e, const Vector& x, Vector& f, SparseMatrix* K, double* energy, bool material_only = false) const;
+    bool element(int e, const Vector& x, Vector& f, const ElementPass& pass, double* energy) const;
+    bool elements(const Vector& x, Vector& f, const ElementPass& pass, double* energy, int* inverted) const;
 
     Mesh mesh_;
     Material material_;

@@ -3,13 +3,19 @@
 // with y = (x, v) and the implicit form F(y, ẏ) = 0,
 //   F₁ = ẋ − v,
 //   F₂ = M·v̇ + C·v + f_int(x) − f_muscles(x, v) − f_hyoid(x) − f_contact(x, v) (+ gravity),
-// M lumped, C = α·M + β·K_mat(x̄, s̄) the tissue's damping (Buchaillard et al. 2009) at a
-// lagged state x̄ with the activation stiffening s̄ (refreshDamping). Its Jacobian
-// ∂F/∂y + c·∂F/∂ẏ = [[c·I, −I], [P, Q]], P = −∂r/∂x, Q = c·M − ∂r/∂v (r = −F₂ without the inertia),
-// is given in the reduced form an implicit integrator needs: eliminating δv = c·δx − b₁ leaves
-// the n×n matrix N = P + c·Q = c²·M − ∂r/∂x − c·∂r/∂v, sparse with a pattern built once (the
-// tissue's, the node blocks and every fibre's dofs × dofs block for its rank-one term), and the
-// product Q·b. All tangents are analytic (tests/biomech check them by finite differences).
+// M lumped, C = α·M + β·K_mat(x, s) the tissue's damping (Buchaillard et al. 2009) with the
+// activation stiffening s of the same state (or, lagged, at the last accepted state: refreshDamping).
+// Its Jacobian ∂F/∂y + c·∂F/∂ẏ = [[c·I, −I], [P, Q]], P = −∂r/∂x, Q = c·M − ∂r/∂v (r = −F₂
+// without the inertia), is given in the reduced form an implicit integrator needs: eliminating
+// δv = c·δx − b₁ leaves the n×n matrix N = P + c·Q = c²·M − ∂r/∂x − c·∂r/∂v, and the product
+// Q·b. N is the sparse part N₀ (the tissue, the fibres' segment-local terms, the node blocks) plus
+// one rank-one term g_f·q_fᵀ per active fibre f (g = ∂l/∂x, q = ∂F/∂x + c·∂F/∂v), which couples
+// every dof a fibre crosses: the 108 fibres of the GIPSA slice fill half of N (26 k of 51 k
+// entries). So N is never formed: with one more unknown per fibre, μ_f = q_fᵀ·δx, the bordered
+// matrix
+//   [[N₀, G], [Qᵀ, −I]]·[δx; μ] = [b; 0]      (its Schur complement on δx is N)
+// has 16 k entries and its sparse LU half the fill and flops of N's (KLU: 2.1 Mflop, a /kak/
+// render's refactorisations take half the time); the pattern is built once. All tangents are analytic (tests/biomech check them by finite differences).
 #pragma once
 #include <string>
 #include <vector>
@@ -65,10 +71,12 @@ public:
     // F (2n values) at y = (x, v), ẏ = (xdot, a) on the free dofs. False when an element is
     // inverted (its index in `inverted`).
     bool residual(const double* y, const double* ydot, const std::vector<double>& lambda, double* F, int& inverted);
-    // The reduced Newton matrix N at y for the coefficient c (values in newtonMatrix()), and
-    // the velocity block Q of the same Jacobian for qTimes(). False when an element is inverted.
+    // The bordered Newton matrix at y for the coefficient c (values in newtonMatrix(), size
+    // newtonSize() ≥ n: solve it with the right-hand side [b; 0] and keep the first n values),
+    // and the velocity block Q of the same Jacobian for qTimes(). False when an element is inverted.
     bool jacobian(const double* y, const std::vector<double>& lambda, double c, int& inverted);
     const SparseMatrix& newtonMatrix() const { return newton_; }
+    int newtonSize() const { return static_cast<int>(newton_.rows()); }
     void qTimes(const double* b, double* out) const;  // out = Q·b (n values)
     double jacobianCoefficient() const { return c_; }
 
@@ -82,7 +90,9 @@ private:
     // rank-one terms (d's matrices then hold ∂r/∂x and ∂r/∂v).
     bool evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda, Vector& r,
                   TongueForces::Derivatives* d, int& inverted);
-    bool setCoefficients(const Vector& x, const std::vector<double>& tension);  // false: inverted
+    void setStiffening(const std::vector<double>& tension);
+    bool setDampingTangent(const Vector& x);  // kdamp_ and damping_k_ at x; false: inverted
+    void copyDampingTangent();                // kdamp_ (the FEM's pattern) into damping_k_
 
     const TongueModel& model_;
     TissueDamping damping_kind_;
@@ -97,10 +107,15 @@ private:
     std::vector<bool> fixed_;
     std::vector<int> free_dofs_, free_index_;  // free k ↔ dof; dof → free index or −1
     std::vector<double> stiffening_;
-    // The reduced matrix N on the free dofs and where each joint-pattern entry, and each free
-    // (row, column) pair, lands in its values (−1: no entry).
+    // The bordered Newton matrix and where each joint-pattern entry (−1: a fixed dof), each free
+    // dof's mass and each fibre's border (per fibre dof, −1 if fixed) land in its values.
+    struct FiberSlots {
+        std::vector<int> column, row;
+        int diagonal = 0;
+    };
     SparseMatrix newton_;
-    std::vector<int> joint_to_newton_, pair_slot_;
+    std::vector<int> joint_to_newton_, mass_slot_;
+    std::vector<FiberSlots> fiber_slots_;
     TongueForces::Derivatives d_;  // the last jacobian()'s derivatives, for qTimes()
     double c_ = 0;
 };

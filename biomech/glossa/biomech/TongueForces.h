@@ -62,6 +62,7 @@ public:
     // The part of ∂f/∂x, ∂f/∂v that couples a whole fibre: −g·dFdxᵀ and −g·dFdvᵀ with g = ∂l/∂x
     // (rank one per active fibre), kept apart so that the sparse pattern holds only local couplings.
     struct RankOne {
+        int fiber = 0;  // its index in fiberDofs()
         std::vector<int> dofs;
         Eigen::VectorXd g, dFdx, dFdv;
     };
