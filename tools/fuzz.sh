@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Fuzzes every reader of glossa with libFuzzer (clang), SECONDS each (default 600), two at a
-# time, in build-fuzz/. Seeds: the shipped examples, the malformed-input corpus and the kept
+# time, in build-fuzz/ (or GLOSSA_FUZZ_BUILD). Seeds: the shipped examples, the malformed-input corpus and the kept
 # regression inputs (tests/fuzz/regressions/TARGET/, replayed first: each must pass).
 # A finding (crash, sanitizer report, an exception other than InputError, a timeout, a huge
-# allocation) is left in build-fuzz/artifacts/TARGET/ and makes the script exit 1; copy it to
+# allocation) is left in BUILD/artifacts/TARGET/ and makes the script exit 1; copy it to
 # tests/fuzz/regressions/TARGET/ once fixed.
 # Usage: tools/fuzz.sh [SECONDS]      tools/fuzz.sh --ci   (30 s each, at most ~4 minutes in all)
 set -euo pipefail
@@ -15,12 +15,17 @@ if [ "${1:-}" = --ci ]; then
 else
   seconds=${1:-600}
 fi
-B=build-fuzz
+# The build: build-fuzz, or GLOSSA_FUZZ_BUILD, a folder already configured with GLOSSA_FUZZ=ON
+# (tools/test.sh runs the sanitizer tests and the fuzzers from one such build).
+B=${GLOSSA_FUZZ_BUILD:-build-fuzz}
 mkdir -p $B
-{ cmake -S . -B $B -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_FUZZ=ON \
-    -DGLOSSA_BUILD_TESTS=OFF -DGLOSSA_BUILD_BENCHMARKS=OFF &&
-  cmake --build $B -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}"); } >$B/build.log 2>&1 \
-  || { tail -20 $B/build.log; echo "fuzz: the build failed ($B/build.log)"; exit 1; }
+configure() {
+  grep -q '^GLOSSA_FUZZ:BOOL=ON' $B/CMakeCache.txt 2>/dev/null ||
+    cmake -S . -B $B -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_FUZZ=ON \
+      -DGLOSSA_BUILD_TESTS=OFF -DGLOSSA_BUILD_BENCHMARKS=OFF
+}
+{ configure && cmake --build $B -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}"); } >$B/fuzz-build.log 2>&1 \
+  || { tail -20 $B/fuzz-build.log; echo "fuzz: the build failed ($B/fuzz-build.log)"; exit 1; }
 
 M=tests/malformed
 seeds() {  # target → folders and files of seeds

@@ -3,7 +3,8 @@
 # with its tests and the Python module (made importable: tools/install-python.sh) and runs them
 # all (ctest), then
 #   - the same Release build and tests with clang++ (both compilers build with -Werror);
-#   - the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer;
+#   - the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (clang++), in the
+#     same build as the libFuzzer targets;
 #   - every reader under libFuzzer for 30 s each (tools/fuzz.sh --ci).
 # GLOSSA_SKIP_CLANG=1 / GLOSSA_SKIP_SANITIZERS=1 / GLOSSA_SKIP_FUZZ=1 leave a pass out.
 set -euo pipefail
@@ -27,14 +28,19 @@ if [ "${GLOSSA_SKIP_CLANG:-0}" != 1 ]; then
   cmake --build build-clang -j"$jobs"
   (cd build-clang && ctest --output-on-failure -j"$jobs" -E "$long")
 fi
-if [ "${GLOSSA_SKIP_SANITIZERS:-0}" != 1 ]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_SANITIZE=ON -DGLOSSA_BUILD_BENCHMARKS=OFF >/dev/null
+# One clang++ build instrumented with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's
+# coverage (GLOSSA_FUZZ): the unit tests run in it, and the fuzz targets link libFuzzer's main.
+if [ "${GLOSSA_SKIP_SANITIZERS:-0}" != 1 ] || [ "${GLOSSA_SKIP_FUZZ:-0}" != 1 ]; then
+  cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOSSA_FUZZ=ON \
+        -DGLOSSA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
+fi
+if [ "${GLOSSA_SKIP_SANITIZERS:-0}" != 1 ]; then
   # Under the sanitizers (≈ 10× slower) the CLI contracts that render are left out too, and the
   # batch and cluster tests (40 renders; their job reader is fuzzed under ASan below).
   (cd build-asan && GLOSSA_CLI_QUICK=1 ctest --output-on-failure -j"$jobs" -E "$long|^batch$|cluster_recipes")
 fi
-# Every reader under libFuzzer (clang), 30 s each, two at a time (tools/fuzz.sh; longer runs: docs/robustness.md).
+# Every reader under libFuzzer, 30 s each, two at a time (tools/fuzz.sh; longer runs: docs/robustness.md).
 if [ "${GLOSSA_SKIP_FUZZ:-0}" != 1 ]; then
-  bash tools/fuzz.sh --ci
+  GLOSSA_FUZZ_BUILD=build-asan bash tools/fuzz.sh --ci
 fi
