@@ -49,6 +49,18 @@ gtest_rows() {  # binary filter
   gtest_rows test_acoustics '*'
   gtest_rows test_synth '*KvkExample*:*VoicedStop*:*KvkPraat*:*FrenchVowels*:*RateStudyPraat*:*VocalTract*:*TongueModes*:*VelarClosure*:*MuscleForces*'
   echo
+  echo "## The tongue's integrator: cost and accuracy per setting"
+  echo
+  echo "\`build/tests/probe_tolerance kak kik kuk\`: each example rendered at a setting and at 1/100 of its"
+  echo "tolerance; IDA's counters, the tongue's compute time per audio second (on this machine, at its"
+  echo "load), the largest distance of a tongue-surface node from the tight run over all frames, and"
+  echo "the largest relative difference of F1–F3 (exact formants) at any open frame (a formant that"
+  echo "changes rank between the runs near a closure shows as tens of per cent)."
+  echo
+  "$B/tests/probe_tolerance" kak kik kuk >"$T/probe.csv"
+  awk -F, 'NR == 1 { printf "| score | setting | tolerance (mm) | velocity time (s) | steps | residuals | linear setups | error-test / convergence failures | tongue × real time | contours (mm) | F1–F3 (%%) | worst |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $8, $10, $11, $12, $13, $14, $15 }' "$T/probe.csv"
+  echo
   echo "## Speed"
   echo
   echo "Google Benchmark, Release build. CPU time is the process's own (steadier on a shared machine"
