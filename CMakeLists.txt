@@ -59,6 +59,7 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(PNG REQUIRED)  # the figures' embedded images (tools/PngImage)
 # The tongue's integrator (IDA), static solver (KINSOL) and their sparse LU (SuiteSparse KLU through
 # SUNDIALS' sunlinsol_klu): Debian ships SUNDIALSConfig.cmake; KLU has cmake/FindKLU.cmake.
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -1,6 +1,5 @@
-// PngImage: an 8-bit greyscale or RGB image as PNG bytes (W3C PNG, 2nd ed.: signature, IHDR,
-// one IDAT of zlib "stored" deflate blocks — no compression library needed — and IEND, each
-// chunk with its CRC-32), and base64 (RFC 4648) for data: URIs in SVG and HTML.
+// PngImage: an 8-bit greyscale or RGB image as PNG bytes (libpng), and base64 (RFC 4648) for
+// data: URIs in SVG and HTML.
 #pragma once
 #include <cstdint>
 #include <string>

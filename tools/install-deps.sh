@@ -12,7 +12,7 @@ set -euo pipefail
 packages=(
   build-essential clang clang-format cmake pkg-config
   libeigen3-dev libsuitesparse-dev libsundials-dev libsndfile1-dev
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libnlopt-cxx-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libnlopt-cxx-dev libpng-dev
   libgtest-dev googletest libbenchmark-dev
   pybind11-dev python3-pybind11 python3-dev
   praat sox espeak-ng python3 python3-numpy python3-matplotlib

@@ -63,8 +63,8 @@ TEST(FemBody, MaterialTangentIsTheTangentWithoutTheInitialStressPart) {
             const Eigen::Matrix2d J0 = X.transpose() * dxi;
             const Eigen::Matrix<double, 4, 2> dN = dxi * J0.inverse();
             const Matrix2 F = xe.transpose() * dN;
-            const StressTangent st = volumetric ? logVolumetric(F, s[e] * m.bulk_pa())
-                                                : yeohIsochoric(F, s[e] * m.c10_pa, s[e] * m.c20_pa);
+            const StressTangent st =
+                volumetric ? logVolumetric(F, s[e] * m.bulk_pa()) : yeohIsochoric(F, s[e] * m.c10_pa, s[e] * m.c20_pa);
             const Matrix2 S = F.inverse() * st.P;
             const double weight = w * J0.determinant() * model().mesh.thickness_m;
             for (int a1 = 0; a1 < 4; ++a1)

@@ -80,7 +80,20 @@ while p < len(png):
 w, h, depth, colour = struct.unpack(">IIBB", chunks[b"IHDR"][:10])
 raw = zlib.decompress(chunks[b"IDAT"])
 assert (w, h, depth, colour) == (321, 250, 8, 0), (w, h, depth, colour)  # 0.65 s: 1 + (0.65 − 0.01)/0.002 frames, 250 bands, grey
-assert len(raw) == h * (w + 1) and min(raw[1:w + 1]) < 100 < 250 < max(raw) + 6  # dark and white cells
+assert len(raw) == h * (w + 1)
+rows, prev = [], bytearray(w)  # the five PNG filters undone (W3C PNG §9), one byte per pixel
+for y in range(h):
+    kind, line = raw[y * (w + 1)], bytearray(raw[y * (w + 1) + 1:(y + 1) * (w + 1)])
+    for x in range(w):
+        a, b, c = line[x - 1] if x else 0, prev[x], prev[x - 1] if x else 0
+        pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+        pred = [0, a, b, (a + b) // 2, a if pa <= pb and pa <= pc else b if pb <= pc else c][kind]
+        line[x] = (line[x] + pred) & 0xFF
+    rows.append(line)
+    prev = line
+pixels = b"".join(rows)
+assert min(pixels) < 100 < 250 < max(pixels) + 6  # dark and white cells
+assert len(png) < 0.8 * h * (w + 1), len(png)  # compressed
 PY
 has "$T/areas.svg" "distance from the glottis (cm)" "the distance axis"
 has "$T/areas.svg" "area (cm²)" "the colour bar"
