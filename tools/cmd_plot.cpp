@@ -4,6 +4,7 @@
 // ticks and units, and on request a PNG of it (rsvg-convert, librsvg).
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <memory>
@@ -28,18 +29,34 @@ struct PlotOptions {
     std::string model = biomech::defaultTongueModelPath();
 };
 
-// rsvg-convert -f png -o PNG SVG; throws when it cannot run or fails.
+// rsvg-convert -f png -o PNG SVG; throws when it cannot run or fails, with the first line of
+// what it wrote to stderr (read through a pipe, so that the user sees one message).
 void svgToPng(const std::string& svg, const std::string& png) {
     std::vector<std::string> args = {"rsvg-convert", "-f", "png", "-o", png, svg};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    int err[2];
+    if (pipe(err) != 0) throw std::runtime_error("cannot run rsvg-convert: no pipe");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+    posix_spawn_file_actions_addclose(&actions, err[0]);
     pid_t pid = 0;
-    if (posix_spawnp(&pid, "rsvg-convert", nullptr, nullptr, argv.data(), environ) != 0)
-        throw std::runtime_error("cannot run rsvg-convert (Debian package librsvg2-bin) for --png");
+    const int spawned = posix_spawnp(&pid, "rsvg-convert", &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    close(err[1]);
+    std::string message;
+    char buf[512];
+    for (ssize_t n; spawned == 0 && (n = read(err[0], buf, sizeof buf)) > 0;) message.append(buf, n);
+    close(err[0]);
+    if (spawned != 0) throw std::runtime_error("cannot run rsvg-convert (Debian package librsvg2-bin) for --png");
     int status = 0;
-    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error("rsvg-convert failed to convert the figure to PNG");
+    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        message = message.substr(0, message.find('\n'));
+        throw std::runtime_error("rsvg-convert failed to convert the figure to PNG" +
+                                 (message.empty() ? std::string() : ": " + message));
+    }
 }
 
 std::string figure(const PlotOptions& o) {

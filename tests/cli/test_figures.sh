@@ -110,6 +110,13 @@ head -3 "$T/kak_c.csv" | sed '3s/^\([^,]*\),1,/\1,7,/' >"$T/bad_c.csv"
 [ $rc -eq 2 ] && grep -qE "^$T/bad_c.csv:3: " "$T/err" && [ ! -e "$T/bad.svg" ] && ok || bad "plot bad contours: exit $rc '$(cat "$T/err")'"
 "$G" plot --areas "$T/kak_a.csv" --motion "$T/kak_m.csv" -o "$T/bad.svg" 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && [ ! -e "$T/bad.svg" ] && ok || bad "plot with two modes: exit $rc"
+# A converter that fails: one line with its own message, neither figure nor PNG.
+mkdir -p "$T/bin"
+printf '#!/bin/sh\necho "rsvg-convert: Error reading SVG: broken" >&2\nexit 1\n' >"$T/bin/rsvg-convert"
+chmod +x "$T/bin/rsvg-convert"
+PATH="$T/bin:$PATH" "$G" plot --wav "$T/kak.wav" -o "$T/bad.svg" --png "$T/bad.png" 2>"$T/err"; rc=$?
+[ $rc -ne 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -q "rsvg-convert: Error reading SVG: broken" "$T/err" \
+  && [ ! -e "$T/bad.svg" ] && [ ! -e "$T/bad.png" ] && ok || bad "plot with a failing converter: exit $rc '$(cat "$T/err")'"
 
 # The viewer: self-contained (no http, no external src), then the browser test.
 grep -qE '(src|href)="https?:' "$T/kak.html" && bad "kak.html refers to the network" || ok
