@@ -233,6 +233,9 @@ printf '0 0.1 _\n0.1 0.3 a\n0.3 0.4 _\n' >"$T/a.score"
 fi
 "$G" fit k --F1 600 --F2 1200 --F3 2600 >/dev/null 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && ok || bad "fit of a stop: exit $rc '$(cat "$T/err")'"
+"$G" fit a --F1 600 --F2 1200 --F3 2600 --start zz -o "$T/fit_zz.toml" 2>"$T/err"; rc=$?
+input_error $rc --start 0 && grep -q "unknown phoneme 'zz'" "$T/err" && [ ! -e "$T/fit_zz.toml" ] \
+  && ok || bad "fit --start of an unknown phoneme: exit $rc '$(cat "$T/err")'"
 
 # analyze: one minimum-jerk dorsum stroke (10 mm forward in 200 ms from 0.2 s) in a 1-s motion
 # file; the row's measures are the closed form's (amplitude 9.89 mm between the 10 % crossings,
