@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "Bobyqa.h"
+#include "FitCommand.h"
 #include "glossa/InputError.h"
 #include "glossa/biomech/TongueModes.h"
 #include "glossa/synth/VocalTract.h"
@@ -129,6 +131,27 @@ ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueM
     minimiseBobyqa(p, lo, hi, 0.010, s.max_evaluations, cost);  // initial step: 10 mm of λ
     best.evaluations = n;
     return best;
+}
+
+std::string closureFitCommand(const std::string& stop, const ClosureFitSettings& s, const std::string& start) {
+    const ClosureFitSettings d;
+    std::string command = "glossa fit " + stop + " --closure";
+    if (!start.empty()) command += " --start " + start;
+    return command + fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m);
+}
+
+std::string closureFitEntry(const std::string& stop, const ClosureFit& r, const scores::PhonemeTarget& stop_start,
+                            const std::string& command) {
+    scores::PhonemeTarget target = r.target;
+    target.stop = true;
+    target.glottis = stop_start.glottis;
+    target.aspiration_s = stop_start.aspiration_s;
+    target.lips = stop_start.lips;
+    char result[160];
+    std::snprintf(result, sizeof result, " → velar occlusion at (%.1f, %.1f) mm, contact %.2f N, effort %.3f",
+                  r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3, r.closure.contact_force_n, r.effort);
+    target.source = command + result;
+    return scores::formatTargetEntry(stop, target);
 }
 
 }  // namespace glossa::synth

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "Bobyqa.h"
+#include "FitCommand.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/biomech/TongueSimulation.h"
@@ -147,6 +149,30 @@ VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeT
     for (int node : surf.contour)
         if (!best.x.empty()) r.contour_m.push_back({best.x[node].x(), best.x[node].y()});
     return r;
+}
+
+std::string vowelFitCommand(const std::string& vowel, const std::array<double, 3>& t, const VowelFitSettings& s,
+                            const std::string& start) {
+    const VowelFitSettings d;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "glossa fit %s --F1 %.0f --F2 %.0f --F3 %.0f --effort %g", vowel.c_str(), t[0], t[1],
+                  t[2], s.effort_weight);
+    std::string command = buf;
+    if (!start.empty()) command += " --start " + start;
+    command += fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m);
+    if (!s.fit_lips) command += " --no-lips";
+    return command;
+}
+
+std::string vowelFitEntry(const std::string& vowel, const VowelFit& r, const std::string& command) {
+    scores::PhonemeTarget target = r.target;
+    char result[120];
+    std::snprintf(result, sizeof result, " → %.0f/%.0f/%.0f Hz, effort %.3f",
+                  r.formants.size() > 0 ? r.formants[0].frequency_hz : NAN,
+                  r.formants.size() > 1 ? r.formants[1].frequency_hz : NAN,
+                  r.formants.size() > 2 ? r.formants[2].frequency_hz : NAN, r.effort);
+    target.source = command + result;
+    return scores::formatTargetEntry(vowel, target);
 }
 
 }  // namespace glossa::synth

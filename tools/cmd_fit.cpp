@@ -28,12 +28,6 @@ struct FitOptions {
     bool no_lips = false, closure = false;
 };
 
-std::string toleranceText(double mm) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", mm);
-    return buf;
-}
-
 std::string closureReportCsv(const synth::ClosureFit& r, const biomech::TongueModel& model) {
     std::ostringstream o;
     char buf[512];
@@ -100,24 +94,9 @@ int runClosureFit(const FitOptions& opt) {
         if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
     });
     if (tty) std::fprintf(stderr, "\n");
-    std::string command = "glossa fit " + stop + " --closure";
-    if (!opt.start.empty()) command += " --start " + opt.start;
-    if (!opt.muscles.empty()) command += " --muscles " + opt.muscles;
-    if (s.max_evaluations != synth::ClosureFitSettings{}.max_evaluations)
-        command += " --max-evaluations " + std::to_string(s.max_evaluations);
-    if (opt.tolerance_mm != FitOptions{}.tolerance_mm) command += " --tolerance " + toleranceText(opt.tolerance_mm);
     // The stop's lips, glottis and aspiration from the start entry (/k/'s when it starts from a vowel).
-    const scores::PhonemeTarget& start = from.stop ? from : table.at("k");
-    scores::PhonemeTarget target = r.target;
-    target.stop = true;
-    target.glottis = start.glottis;
-    target.aspiration_s = start.aspiration_s;
-    target.lips = start.lips;
-    char result[160];
-    std::snprintf(result, sizeof result, " → velar occlusion at (%.1f, %.1f) mm, contact %.2f N, effort %.3f",
-                  r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3, r.closure.contact_force_n, r.effort);
-    target.source = command + result;
-    const std::string entry = scores::formatTargetEntry(stop, target);
+    const std::string entry =
+        synth::closureFitEntry(stop, r, from.stop ? from : table.at("k"), synth::closureFitCommand(stop, s, opt.start));
     if (!opt.report.empty()) writeTextFileAtomically(opt.report, closureReportCsv(r, model));
     if (opt.output.empty())
         std::fwrite(entry.data(), 1, entry.size(), stdout);
@@ -185,24 +164,8 @@ Runner addFitCommand(CLI::App& app) {
         });
         if (tty) std::fprintf(stderr, "\n");
         if (r.formants.size() < 3) throw SimulationError("fit: no candidate gave an open vowel tract");
-        // The whole command, so that the table's `source` reproduces the fit.
-        char cmd[200];
-        std::snprintf(cmd, sizeof cmd, "glossa fit %s --F1 %.0f --F2 %.0f --F3 %.0f --effort %g", vowel.c_str(), t[0],
-                      t[1], t[2], s.effort_weight);
-        std::string command = cmd;
-        if (!opt->start.empty()) command += " --start " + opt->start;
-        if (!opt->muscles.empty()) command += " --muscles " + opt->muscles;
-        if (s.max_evaluations != synth::VowelFitSettings{}.max_evaluations)
-            command += " --max-evaluations " + std::to_string(s.max_evaluations);
-        if (opt->no_lips) command += " --no-lips";
-        if (opt->tolerance_mm != FitOptions{}.tolerance_mm)
-            command += " --tolerance " + toleranceText(opt->tolerance_mm);
-        scores::PhonemeTarget target = r.target;
-        char result[120];
-        std::snprintf(result, sizeof result, " → %.0f/%.0f/%.0f Hz, effort %.3f", r.formants[0].frequency_hz,
-                      r.formants[1].frequency_hz, r.formants[2].frequency_hz, r.effort);
-        target.source = command + result;
-        const std::string entry = scores::formatTargetEntry(vowel, target);
+        // The whole command in the entry's `source`, so that it reproduces the fit.
+        const std::string entry = synth::vowelFitEntry(vowel, r, synth::vowelFitCommand(vowel, t, s, opt->start));
         if (!opt->report.empty()) writeTextFileAtomically(opt->report, reportCsv(t, r));
         if (opt->output.empty())
             std::fwrite(entry.data(), 1, entry.size(), stdout);

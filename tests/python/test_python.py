@@ -310,6 +310,11 @@ class Fit(unittest.TestCase):
             self.assertEqual(f"{r.formants_hz[i]:.1f}", report[f"achieved_F{i + 1}_hz"])
         for name, v in r.lambda_mm.items():
             self.assertIn(f"{name} = {v:.1f}", out)
+        self.assertEqual(r.entry, out)  # the target-table entry the program writes, with its source
+        s, _ = run("fit", "a", "--F1", "700", "--F2", "1250", "--F3", "2600", "--max-evaluations", "3",
+                   "--muscles", "HG,SL", "--no-lips", "--start", "@")
+        self.assertEqual(glossa.fit("a", F1=700, F2=1250, F3=2600, max_evaluations=3, muscles=["HG", "SL"],
+                                    lips=False, start="@").entry, s)
         with self.assertRaises(ValueError) as c:
             glossa.fit("k", F1=700, F2=1250, F3=2600)
         self.assertEqual(str(c.exception), "VOWEL:0: 'k' is not a vowel")

@@ -22,9 +22,11 @@ py::dict lambda_mm(const scores::PhonemeTarget& t) {
     return d;
 }
 
+std::string startText(py::handle start) { return start.is_none() ? std::string() : start.cast<std::string>(); }
+
 // The start entry (the phoneme's own by default), as `glossa fit` looks it up.
 const scores::PhonemeTarget& startOf(const scores::TargetTable& table, const std::string& phoneme, py::handle start) {
-    return scores::startEntry(table, phoneme, start.is_none() ? std::string() : start.cast<std::string>());
+    return scores::startEntry(table, phoneme, startText(start));
 }
 
 py::object fitClosure(const std::string& stop, const scores::TargetTable& table, py::handle start,
@@ -53,6 +55,9 @@ py::object fitClosure(const std::string& stop, const scores::TargetTable& table,
     f["violation"] = r.violation;
     f["cost"] = r.cost;
     f["evaluations"] = r.evaluations;
+    // The target-table entry `glossa fit STOP --closure` would write.
+    f["entry"] = synth::closureFitEntry(stop, r, from.stop ? from : table.at("k"),
+                                        synth::closureFitCommand(stop, s, startText(start)));
     return record(f);
 }
 
@@ -98,6 +103,7 @@ py::object fit(const std::string& phoneme_arg, py::object F1, py::object F2, py:
     f["cost"] = r.cost;
     f["evaluations"] = r.evaluations;
     f["contour_mm"] = contour;
+    f["entry"] = synth::vowelFitEntry(phoneme, r, synth::vowelFitCommand(phoneme, t, s, startText(start)));
     return record(f);
 }
 

@@ -43,4 +43,12 @@ VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeT
                   const biomech::TongueModel& model, const VowelFitSettings& settings,
                   const std::function<void(int, double)>& progress = {});
 
+// The `glossa fit` command line that reproduces a vowel fit with these settings (options at
+// their defaults left out; start: the start entry's phoneme as given, empty for the vowel's
+// own), and the fit's target-table entry (TOML): the fitted target, its `source` that command
+// and the formants and effort it achieved. The program writes it; the Python fit returns it.
+std::string vowelFitCommand(const std::string& vowel, const std::array<double, 3>& target_hz,
+                            const VowelFitSettings& settings, const std::string& start);
+std::string vowelFitEntry(const std::string& vowel, const VowelFit& fit, const std::string& command);
+
 }  // namespace glossa::synth
