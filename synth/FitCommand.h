@@ -9,8 +9,9 @@
 namespace glossa::synth {
 
 // " --muscles A,B,…", " --max-evaluations N", " --tolerance MM", each only when not the default.
-inline std::string fitOptionText(const std::vector<std::string>& muscles, const std::vector<std::string>& default_muscles,
-                                 int max_evaluations, int default_max_evaluations, double tolerance_m) {
+inline std::string fitOptionText(const std::vector<std::string>& muscles,
+                                 const std::vector<std::string>& default_muscles, int max_evaluations,
+                                 int default_max_evaluations, double tolerance_m) {
     std::string out;
     if (muscles != default_muscles) {
         out += " --muscles ";

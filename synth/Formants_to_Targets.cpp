@@ -151,6 +151,21 @@ VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeT
     return r;
 }
 
+std::string fitVowelPhoneme(const std::string& given, bool has_all_formants) {
+    if (!has_all_formants) throw InputError("--F1", 0, "a vowel fit needs --F1, --F2 and --F3");
+    const std::string vowel = scores::canonicalPhoneme(given);
+    if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g")
+        throw InputError("VOWEL", 0, "'" + given + "' is not a vowel");
+    return vowel;
+}
+
+std::string fitStopPhoneme(const std::string& given) {
+    const std::string stop = scores::canonicalPhoneme(given);
+    if (stop != "k" && stop != "g")
+        throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + given + "'");
+    return stop;
+}
+
 std::string vowelFitCommand(const std::string& vowel, const std::array<double, 3>& t, const VowelFitSettings& s,
                             const std::string& start) {
     const VowelFitSettings d;

@@ -79,9 +79,7 @@ std::vector<std::string> muscleList(const std::string& list, const biomech::Tong
 }
 
 int runClosureFit(const FitOptions& opt) {
-    const std::string stop = scores::canonicalPhoneme(opt.vowel);
-    if (stop != "k" && stop != "g")
-        throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + opt.vowel + "'");
+    const std::string stop = synth::fitStopPhoneme(opt.vowel);
     const scores::TargetTable table = scores::readTargetTable(opt.targets);
     const scores::PhonemeTarget& from = scores::startEntry(table, stop, opt.start);
     const biomech::TongueModel model = biomech::readTongueModel(opt.model);
@@ -143,11 +141,7 @@ Runner addFitCommand(CLI::App& app) {
     sub->footer("Cost = Σ ln²(F_i/T_i) + w·Σ F_m/F_max,m over F1–F3 of the posture held 0.35 s after a 0.1 s ramp.");
     return [opt]() {
         if (opt->closure) return runClosureFit(*opt);
-        if (opt->f1 == 0 || opt->f2 == 0 || opt->f3 == 0)
-            throw InputError("--F1", 0, "a vowel fit needs --F1, --F2 and --F3");
-        const std::string vowel = scores::canonicalPhoneme(opt->vowel);
-        if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g")
-            throw InputError("VOWEL", 0, "'" + opt->vowel + "' is not a vowel");
+        const std::string vowel = synth::fitVowelPhoneme(opt->vowel, opt->f1 != 0 && opt->f2 != 0 && opt->f3 != 0);
         const scores::TargetTable table = scores::readTargetTable(opt->targets);
         const scores::PhonemeTarget& from = scores::startEntry(table, vowel, opt->start);
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);

@@ -64,19 +64,13 @@ py::object fitClosure(const std::string& stop, const scores::TargetTable& table,
 py::object fit(const std::string& phoneme_arg, py::object F1, py::object F2, py::object F3, bool closure,
                py::object start, py::object muscles, double effort, int max_evaluations, bool lips,
                py::object model_arg, py::object targets_arg, py::object progress_arg) {
-    const std::string phoneme = scores::canonicalPhoneme(phoneme_arg);
+    const std::string phoneme =
+        closure ? synth::fitStopPhoneme(phoneme_arg)
+                : synth::fitVowelPhoneme(phoneme_arg, !F1.is_none() && !F2.is_none() && !F3.is_none());
     const scores::TargetTable table = targetsOf(targets_arg);
     const std::shared_ptr<biomech::TongueModel> model = modelOf(model_arg);
     const PythonProgress progress{progress_arg};
-    if (closure) {
-        if (phoneme != "k" && phoneme != "g")
-            throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + phoneme_arg + "'");
-        return fitClosure(phoneme, table, start, *model, muscles, max_evaluations, progress);
-    }
-    if (F1.is_none() || F2.is_none() || F3.is_none())
-        throw InputError("--F1", 0, "a vowel fit needs --F1, --F2 and --F3");
-    if (phoneme.empty() || phoneme == "_" || phoneme == "k" || phoneme == "g")
-        throw InputError("VOWEL", 0, "'" + phoneme_arg + "' is not a vowel");
+    if (closure) return fitClosure(phoneme, table, start, *model, muscles, max_evaluations, progress);
     synth::VowelFitSettings s;
     if (!muscles.is_none()) s.muscles = muscles.cast<std::vector<std::string>>();
     s.effort_weight = effort;
