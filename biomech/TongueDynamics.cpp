@@ -39,8 +39,17 @@ TongueDynamics::TongueDynamics(const TongueModel& model, const ForceSettings& fo
         for (SparseMatrix::InnerIterator it(fp, c); it; ++it)
             fem_slot_.push_back(sparseSlot(pattern_, it.row(), it.col()));
     for (int d = 0; d < dofs; ++d) diag_slot_.push_back(sparseSlot(pattern_, d, d));
-    // The bordered Newton matrix (TongueDynamics.h): N₀ on the free dofs in the joint pattern,
-    // and per fibre f the column g_f and the row q_fᵀ on its free dofs, −1 on the diagonal.
+    buildNewtonPattern();
+    stiffening_.assign(model.mesh.elementCount(), 1.0);
+    damping_k_ = pattern_;
+    d_ = {pattern_, pattern_, {}};
+    refreshDamping(body_.referencePositions(), Vector::Zero(dofs), std::vector<double>(forces_.muscleNames().size()));
+}
+
+// The bordered Newton matrix (TongueDynamics.h): N₀ on the free dofs in the joint pattern, and
+// per fibre f the column g_f and the row q_fᵀ on its free dofs, −1 on the diagonal; and where
+// jacobian() writes each of its values.
+void TongueDynamics::buildNewtonPattern() {
     const int n = unknowns();
     const std::vector<std::vector<int>> fibres = forces_.fiberDofs();
     const int size = n + static_cast<int>(fibres.size());
@@ -79,10 +88,6 @@ TongueDynamics::TongueDynamics(const TongueModel& model, const ForceSettings& fo
         }
         fiber_slots_.push_back(std::move(fs));
     }
-    stiffening_.assign(model.mesh.elementCount(), 1.0);
-    damping_k_ = pattern_;
-    d_ = {pattern_, pattern_, {}};
-    refreshDamping(body_.referencePositions(), Vector::Zero(dofs), std::vector<double>(forces_.muscleNames().size()));
 }
 
 Vector TongueDynamics::positions(const double* x_free) const {

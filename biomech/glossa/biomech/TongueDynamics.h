@@ -90,6 +90,7 @@ private:
     // rank-one terms (d's matrices then hold ∂r/∂x and ∂r/∂v).
     bool evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda, Vector& r,
                   TongueForces::Derivatives* d, int& inverted);
+    void buildNewtonPattern();
     void setStiffening(const std::vector<double>& tension);
     bool setDampingTangent(const Vector& x);  // kdamp_ and damping_k_ at x; false: inverted
     void copyDampingTangent();                // kdamp_ (the FEM's pattern) into damping_k_
