@@ -2,6 +2,7 @@
 // seed paper's Figure 6: Perrier et al. 2003, contours at the targets and surface-node paths),
 // and the model at rest. Everything in mm, x towards the lips, y up.
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "Figures.h"
@@ -148,15 +149,32 @@ std::vector<Interval> readIntervals(const std::string& textgrid) {
     return out;
 }
 
+// The tongue surface's mean speed between frames k − 1 and k + 1 (mm/s; central differences).
+double surfaceSpeed(const SurfaceMotion& m, size_t k) {
+    const size_t a = k > 0 ? k - 1 : k, b = std::min(k + 1, m.time_s.size() - 1);
+    if (b == a) return 0;
+    double sum = 0;
+    for (size_t p = 0; p < m.surface_mm[k].size(); ++p)
+        sum += std::hypot(m.surface_mm[b][p][0] - m.surface_mm[a][p][0], m.surface_mm[b][p][1] - m.surface_mm[a][p][1]);
+    return sum / m.surface_mm[k].size() / (m.time_s[b] - m.time_s[a]);
+}
+
 std::vector<TargetFrame> targetFrames(const SurfaceMotion& m) {
     std::vector<TargetFrame> out;
     for (size_t i = 0; i < m.segments.size(); ++i) {
         const auto& s = m.segments[i];
         if (s.label.empty() || s.label == "_" || m.time_s.empty()) continue;
+        // The frame nearest the midpoint, unless the segment holds slower ones: its slowest.
         const double mid = 0.5 * (s.start_s + s.end_s);
         const auto it = std::lower_bound(m.time_s.begin(), m.time_s.end(), mid);
         size_t k = std::min<size_t>(it - m.time_s.begin(), m.time_s.size() - 1);
         if (k > 0 && mid - m.time_s[k - 1] < m.time_s[k] - mid) --k;
+        double slowest = surfaceSpeed(m, k);
+        for (size_t j = 0; j < m.time_s.size(); ++j)
+            if (m.time_s[j] >= s.start_s && m.time_s[j] <= s.end_s && surfaceSpeed(m, j) < slowest) {
+                slowest = surfaceSpeed(m, j);
+                k = j;
+            }
         out.push_back({i, k});
     }
     return out;

@@ -46,7 +46,8 @@ SurfaceMotion readSurfaceMotion(const std::string& contours_csv, const biomech::
                                 std::vector<Interval> segments);
 // The intervals of a TextGrid's first interval tier.
 std::vector<Interval> readIntervals(const std::string& textgrid);
-// Each non-silent segment with the frame nearest its midpoint: the instant its target is drawn at.
+// Each non-silent segment with its kinematic target: the frame within it where the tongue surface
+// moves slowest (the frame nearest its midpoint if none is slower), the instant its contour is drawn at.
 struct TargetFrame {
     size_t segment = 0, frame = 0;
 };
