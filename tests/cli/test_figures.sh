@@ -39,6 +39,32 @@ valid "$T/kak.svg"
 # /kak/: the contours at k, a and the second k, the walls, four trajectories, axes, scale, legend.
 [ "$(grep -c '<title>contour of k at' "$T/kak.svg")" -eq 2 ] && ok || bad "kak.svg: two /k/ contours"
 [ "$(grep -c '<title>contour of a at' "$T/kak.svg")" -eq 1 ] && ok || bad "kak.svg: one /a/ contour"
+# Each contour at its segment's kinematic target: the frame within it where the surface points'
+# mean speed (central differences over the --contours file) is least.
+/usr/bin/python3 - "$T/kak.svg" "$T/kak_c.csv" "$T/kak.TextGrid" <<'PY' && ok || bad "kak.svg: a contour not at its segment's slowest frame"
+import collections, math, re, sys
+drawn = [(p, float(t)) for p, t in re.findall(r"<title>contour of (\S+) at ([0-9.]+) s</title>", open(sys.argv[1]).read())]
+frames = collections.OrderedDict()
+for line in open(sys.argv[2]).read().split("\n")[1:]:
+    if line:
+        t, _, x, y = line.split(",")
+        frames.setdefault(float(t), []).append((float(x), float(y)))
+times, shapes = list(frames), list(frames.values())
+tg = open(sys.argv[3]).read()
+segs = [(float(a), float(b), c) for a, b, c in re.findall(r'xmin = ([0-9.]+)\s+xmax = ([0-9.]+)\s+text = "([^"]*)"', tg)]
+def speed(k):
+    a, b = max(k - 1, 0), min(k + 1, len(times) - 1)
+    return sum(math.dist(p, q) for p, q in zip(shapes[a], shapes[b])) / len(shapes[k]) / (times[b] - times[a])
+targets = []
+for a, b, label in segs:
+    if label in ("", "_"):
+        continue
+    inside = [k for k in range(len(times)) if a <= times[k] <= b]
+    targets.append((label, times[min(inside, key=speed)]))
+assert len(drawn) == len(targets), (drawn, targets)
+for (p, t), (label, expected) in zip(drawn, targets):
+    assert p == label and abs(t - expected) < 1e-3, (p, t, label, expected)
+PY
 for w in incisor_palate_velum_pharynx lower_incisor_floor anterior_laryngopharynx larynx lips; do
   has "$T/kak.svg" "<title>$w</title>" "the wall $w"
 done
