@@ -28,10 +28,13 @@ std::vector<int> posteriorBase(const biomech::Mesh& mesh, const biomech::TongueS
     return {down.rbegin(), down.rend() - 1};  // lowest first, without the root
 }
 
+}  // namespace
+
 // Centripetal Catmull–Rom through p (Yuksel et al. 2011: no cusps or self-intersections).
-acoustics::Polyline catmullRom(const std::vector<Eigen::Vector2d>& p, int per_edge) {
-    acoustics::Polyline out;
+std::vector<Eigen::Vector2d> refinedSurface(const std::vector<Eigen::Vector2d>& p, int per_edge) {
+    std::vector<Eigen::Vector2d> out;
     const int n = static_cast<int>(p.size());
+    if (n == 0) return out;
     for (int i = 0; i + 1 < n; ++i) {
         const Eigen::Vector2d P0 = i > 0 ? p[i - 1] : 2 * p[i] - p[i + 1];
         const Eigen::Vector2d P3 = i + 2 < n ? p[i + 2] : 2 * p[i + 1] - p[i];
@@ -43,14 +46,12 @@ acoustics::Polyline catmullRom(const std::vector<Eigen::Vector2d>& p, int per_ed
             const Eigen::Vector2d A1 = ((t1 - t) * P0 + t * P1) / t1, A2 = ((t2 - t) * P1 + (t - t1) * P2) / (t2 - t1),
                                   A3 = ((t3 - t) * P2 + (t - t2) * P3) / (t3 - t2);
             const Eigen::Vector2d B1 = ((t2 - t) * A1 + t * A2) / t2, B2 = ((t3 - t) * A2 + (t - t1) * A3) / (t3 - t1);
-            out.push_back(pt(((t2 - t) * B1 + (t - t1) * B2) / (t2 - t1)));
+            out.push_back(((t2 - t) * B1 + (t - t1) * B2) / (t2 - t1));
         }
     }
-    out.push_back(pt(p.back()));
+    out.push_back(p.back());
     return out;
 }
-
-}  // namespace
 
 VocalTract::VocalTract(const biomech::TongueModel& model) {
     const biomech::SpeakerAnatomy& a = model.anatomy;
@@ -83,8 +84,7 @@ acoustics::MidSagittalOutline VocalTract::outline(const std::vector<Eigen::Vecto
     o.inner = below_tongue_;
     std::vector<Eigen::Vector2d> surface;
     for (int n : tongue_) surface.push_back(x[n]);
-    const acoustics::Polyline t = catmullRom(surface, 4);
-    o.inner.insert(o.inner.end(), t.begin(), t.end());
+    for (const Eigen::Vector2d& p : refinedSurface(surface)) o.inner.push_back(pt(p));
     if (beyond_tip_.front().x_m > surface.back().x()) o.inner.push_back(beyond_tip_.front());
     return o;
 }

@@ -9,6 +9,7 @@
 #include "glossa/CsvTable.h"
 #include "glossa/InputError.h"
 #include "glossa/scores/TextGrid.h"
+#include "glossa/synth/VocalTract.h"
 
 namespace glossa::tools {
 
@@ -43,6 +44,15 @@ Extent tractExtent(const std::vector<TractWall>& walls, const SurfaceMotion& m) 
     return e;
 }
 
+// A surface drawn as the area function sees it: the Catmull–Rom curve through its points.
+Points smoothSurface(const Points& p) {
+    std::vector<Eigen::Vector2d> q;
+    for (const auto& a : p) q.emplace_back(a[0], a[1]);
+    Points out;
+    for (const auto& a : synth::refinedSurface(q)) out.push_back({a.x(), a.y()});
+    return out;
+}
+
 // One panel: walls, trajectories, target contours, axes, scale bar; returns the legend.
 std::vector<LegendEntry> drawTract(Axes& ax, const std::vector<TractWall>& walls, const SurfaceMotion& m) {
     const Stroke wall{kWallColour, 2};
@@ -62,7 +72,7 @@ std::vector<LegendEntry> drawTract(Axes& ax, const std::vector<TractWall>& walls
     std::map<std::string, int> seen;
     for (size_t i = 0; i < targets.size(); ++i) {
         const size_t frame = targets[i].frame;
-        const Points& c = m.surface_mm[frame];
+        const Points c = smoothSurface(m.surface_mm[frame]);
         const Stroke st{kContourColours[i % 7], 2};
         char when[48];
         std::snprintf(when, sizeof when, " at %.3f s", m.time_s[frame]);

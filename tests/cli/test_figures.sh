@@ -39,9 +39,9 @@ valid "$T/kak.svg"
 # /kak/: the contours at k, a and the second k, the walls, four trajectories, axes, scale, legend.
 [ "$(grep -c '<title>contour of k at' "$T/kak.svg")" -eq 2 ] && ok || bad "kak.svg: two /k/ contours"
 [ "$(grep -c '<title>contour of a at' "$T/kak.svg")" -eq 1 ] && ok || bad "kak.svg: one /a/ contour"
-# Each contour at its segment's kinematic target: the frame within it where the surface points'
-# mean speed (central differences over the --contours file) is least.
-/usr/bin/python3 - "$T/kak.svg" "$T/kak_c.csv" "$T/kak.TextGrid" <<'PY' && ok || bad "kak.svg: a contour not at its segment's slowest frame"
+# Each contour at its segment's kinematic target (the frame within it where the surface points'
+# mean speed, by central differences over the --contours file, is least), drawn as the curve the area function uses.
+/usr/bin/python3 - "$T/kak.svg" "$T/kak_c.csv" "$T/kak.TextGrid" <<'PY' && ok || bad "kak.svg: a contour not at its segment's slowest frame, or not the Catmull–Rom curve"
 import collections, math, re, sys
 drawn = [(p, float(t)) for p, t in re.findall(r"<title>contour of (\S+) at ([0-9.]+) s</title>", open(sys.argv[1]).read())]
 frames = collections.OrderedDict()
@@ -62,6 +62,9 @@ for a, b, label in segs:
     inside = [k for k in range(len(times)) if a <= times[k] <= b]
     targets.append((label, times[min(inside, key=speed)]))
 assert len(drawn) == len(targets), (drawn, targets)
+# Each contour drawn as the area function sees the surface: the Catmull–Rom curve, 4 points per chord.
+for pts in re.findall(r'points="([^"]*)"[^>]*><title>contour of', open(sys.argv[1]).read()):
+    assert len(pts.split()) == 4 * (len(shapes[0]) - 1) + 1, len(pts.split())
 for (p, t), (label, expected) in zip(drawn, targets):
     assert p == label and abs(t - expected) < 1e-3, (p, t, label, expected)
 PY

@@ -19,6 +19,10 @@
 
 namespace glossa::synth {
 
+// The tongue's surface as the area function sees it: the centripetal Catmull–Rom curve through
+// the surface points (Yuksel et al. 2011), per_edge points per chord and the last point.
+std::vector<Eigen::Vector2d> refinedSurface(const std::vector<Eigen::Vector2d>& points, int per_edge = 4);
+
 class VocalTract {
 public:
     explicit VocalTract(const biomech::TongueModel& model);  // throws std::invalid_argument
