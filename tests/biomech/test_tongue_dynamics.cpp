@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 
+#include "ShippedModel.h"
 #include "glossa/biomech/FemBody.h"
 #include "glossa/biomech/Hyperelastic.h"
 #include "glossa/biomech/TongueDynamics.h"
@@ -16,10 +17,7 @@ using namespace glossa::biomech;
 
 namespace {
 
-const TongueModel& model() {
-    static const TongueModel m = readTongueModel(defaultTongueModelPath());
-    return m;
-}
+using test::model;
 
 // The tongue's rest mesh stretched, sheared and jittered: a stressed state with J ≠ 1.
 Vector deformed(std::mt19937& rng, double jitter_m) {

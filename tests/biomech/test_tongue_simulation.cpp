@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "ShippedModel.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/biomech/TongueSurface.h"
 
@@ -12,10 +13,7 @@ using namespace glossa::biomech;
 
 namespace {
 
-const TongueModel& model() {
-    static const TongueModel m = readTongueModel(defaultTongueModelPath());
-    return m;
-}
+using test::model;
 
 // ∂f/∂x and ∂f/∂v of muscles (active, shortening and lengthening), hyoid springs and contact,
 // against central differences.
