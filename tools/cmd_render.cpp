@@ -84,8 +84,8 @@ Runner addRenderCommand(CLI::App& app) {
                     "the λ motor commands the tongue obeyed (time_s,<MUSCLE>,… in mm; 'glossa simulate' reads it)");
     sub->add_option("--textgrid", opt->textgrid, "the segments as rendered (after --rate), a Praat TextGrid");
     sub->add_option("--svg", opt->svg,
-                    "a figure: the walls, the tongue contour at each segment's midpoint, the landmarks' "
-                    "trajectories (mm)");
+                    "a figure: the walls, the tongue contour at each segment's kinematic target (its slowest "
+                    "frame), the landmarks' trajectories (mm)");
     sub->add_option("--html", opt->html,
                     "a self-contained page that plays the sound and animates the tongue, walls, area function "
                     "and spectrogram");
