@@ -10,6 +10,7 @@ add_library(glossa_biomech
   TongueForces.cpp
   TongueDynamics.cpp
   TongueSurface.cpp
+  SurfaceCurve.cpp
   TongueSimulation.cpp
   TongueModes.cpp
   Trajectory_to_Movements.cpp

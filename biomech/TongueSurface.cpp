@@ -19,6 +19,27 @@ std::map<int, std::vector<int>> boundaryNeighbours(const Mesh& mesh) {
     return next;
 }
 
+namespace {
+
+// The boundary nodes below the root (most posterior): the root's other boundary neighbour, and
+// on while each next node is at least 1 mm lower (the face towards the pharynx); lowest first,
+// without the root.
+std::vector<int> posteriorBase(const Mesh& mesh, std::map<int, std::vector<int>>& next,
+                               const std::vector<int>& contour) {
+    std::vector<int> down{contour[0]};
+    int prev = contour[1];
+    for (;;) {
+        const auto& nb = next[down.back()];
+        const int cand = nb[0] == prev ? nb[1] : nb[0];
+        if (mesh.nodes_m[cand].y() > mesh.nodes_m[down.back()].y() - 0.001) break;
+        prev = down.back();
+        down.push_back(cand);
+    }
+    return {down.rbegin(), down.rend() - 1};
+}
+
+}  // namespace
+
 TongueSurface findTongueSurface(const Mesh& mesh) {
     const auto& X = mesh.nodes_m;
     auto next = boundaryNeighbours(mesh);
@@ -57,6 +78,8 @@ TongueSurface findTongueSurface(const Mesh& mesh) {
                 return best;
             };
             s.landmarks = {tip, nearestArc(0.020), nearestArc(0.040), root};
+            s.tract = posteriorBase(mesh, next, path);
+            s.tract.insert(s.tract.end(), path.begin(), path.end());
             return s;
         }
     }

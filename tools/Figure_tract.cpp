@@ -8,8 +8,8 @@
 #include "Figures.h"
 #include "glossa/CsvTable.h"
 #include "glossa/InputError.h"
+#include "glossa/biomech/SurfaceCurve.h"
 #include "glossa/scores/TextGrid.h"
-#include "glossa/synth/VocalTract.h"
 
 namespace glossa::tools {
 
@@ -49,7 +49,7 @@ Points smoothSurface(const Points& p) {
     std::vector<Eigen::Vector2d> q;
     for (const auto& a : p) q.emplace_back(a[0], a[1]);
     Points out;
-    for (const auto& a : synth::refinedSurface(q)) out.push_back({a.x(), a.y()});
+    for (const auto& a : biomech::refinedSurface(q)) out.push_back({a.x(), a.y()});
     return out;
 }
 

@@ -4,9 +4,8 @@
 // the outline for any tongue configuration x.
 //   inner contour: larynx front → anterior laryngopharynx (Maeda) → the tongue's posterior
 //     surface below its root node → the tongue's upper surface root → tip → the lower incisor's
-//     tip; the tongue part is refined by centripetal Catmull–Rom interpolation through the
-//     surface nodes (4 points per element edge: the mesh's surface edges are 5–18 mm chords of
-//     a curved tongue, and straight chords would widen the tract by up to ≈ 1 mm mid-edge);
+//     tip; the tongue part is the curve through its surface nodes that contact acts on too
+//     (biomech/SurfaceCurve.h: centripetal Catmull–Rom, 4 points per element edge);
 //   outer contour: larynx rear → pharynx → velum → palate → upper incisor tip (the contact wall);
 //   glottis: the larynx segment (front → rear).
 #pragma once
@@ -19,10 +18,6 @@
 
 namespace glossa::synth {
 
-// The tongue's surface as the area function sees it: the centripetal Catmull–Rom curve through
-// the surface points (Yuksel et al. 2011), per_edge points per chord and the last point.
-std::vector<Eigen::Vector2d> refinedSurface(const std::vector<Eigen::Vector2d>& points, int per_edge = 4);
-
 class VocalTract {
 public:
     explicit VocalTract(const biomech::TongueModel& model);  // throws std::invalid_argument
@@ -33,7 +28,7 @@ public:
     // asked, each grid line's cut: where an occlusion lies).
     acoustics::AreaFunction areaFunction(const std::vector<Eigen::Vector2d>& x, const LipTube& lips,
                                          std::vector<acoustics::SagittalCut>* cuts = nullptr) const;
-    const std::vector<int>& tongueNodes() const { return tongue_; }  // posterior base → tip
+    const std::vector<int>& tongueNodes() const { return tongue_; }  // TongueSurface::tract
 
 private:
     acoustics::SagittalGrid grid_;
