@@ -11,6 +11,7 @@ add_library(glossa_biomech
   TongueDynamics.cpp
   TongueSurface.cpp
   SurfaceCurve.cpp
+  WallContact.cpp
   TongueSimulation.cpp
   TongueModes.cpp
   Trajectory_to_Movements.cpp

@@ -9,18 +9,13 @@
 #include "glossa/biomech/TongueSurface.h"
 
 namespace glossa::biomech {
-namespace {
+namespace {}  // namespace
 
-// Nodes on the mesh boundary (edges that belong to one element only).
-std::vector<int> boundaryNodes(const Mesh& mesh) {
-    std::vector<int> nodes;
-    for (const auto& [n, nb] : boundaryNeighbours(mesh)) nodes.push_back(n);  // sorted: map keys
-    return nodes;
-}
-
-}  // namespace
-
-TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settings) : model_(model), s_(settings) {
+TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settings)
+    : model_(model),
+      s_(settings),
+      contact_(model, {settings.contact_stiffness_n_m, settings.contact_onset_m, settings.contact_damping_n_s_m,
+                       settings.contact_on_curve}) {
     const auto& x0 = model.mesh.nodes_m;
     Vector rest(2 * x0.size());
     for (size_t n = 0; n < x0.size(); ++n) rest.segment<2>(2 * n) = x0[n];
@@ -94,7 +89,6 @@ TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settin
     const double c = s_.muscle.c_per_m, delta = s_.muscle.onset_m, u = -std::log(1 - c * delta / 2);
     onset_shift_m_ = delta - u / c;
     onset_alpha_per_m2_ = c * std::exp(u) / (2 * delta);
-    surface_nodes_ = boundaryNodes(model.mesh);
     for (int n : model.hyoid_nodes) hyoid_rest_.push_back(x0[n]);
 }
 
@@ -120,6 +114,7 @@ void TongueForces::patternEntries(std::vector<Eigen::Triplet<double>>& entries) 
     for (int n = 0; n < model_.mesh.nodeCount(); ++n)
         for (int i = 0; i < 2; ++i)
             for (int j = 0; j < 2; ++j) entries.emplace_back(2 * n + i, 2 * n + j, 0.0);
+    contact_.patternEntries(entries);
 }
 
 void TongueForces::bindPattern(const SparseMatrix& pattern) {
@@ -137,6 +132,7 @@ void TongueForces::bindPattern(const SparseMatrix& pattern) {
     for (int n = 0; n < model_.mesh.nodeCount(); ++n)
         for (int i = 0; i < 2; ++i)
             for (int j = 0; j < 2; ++j) node_slot_.push_back(sparseSlot(pattern, 2 * n + i, 2 * n + j));
+    contact_.bindPattern(pattern);
 }
 
 Eigen::Vector2d TongueForces::position(const Point& p, const Vector& x) const {
@@ -258,113 +254,6 @@ void TongueForces::addFiber(const FiberData& fd, double lambda_offset, const Vec
     low_rank->push_back(std::move(r1));
 }
 
-// Penetration of p behind a wall polyline whose inner side (the tract, where the tongue is) is on
-// the left of its direction. The normal is continuous along the wall — the vertex pseudo-normals
-// (mean of the two segment normals) interpolated linearly along each segment — because a normal
-// that jumps where the nearest point passes a vertex makes the contact force jump too, and
-// Newton then chatters between the two sides (docs/tongue-model.md). A point whose nearest wall
-// point is an open end of the polyline has no contact.
-struct Penetration {
-    double depth = 0;
-    Eigen::Vector2d normal, ddepth_dp;  // ∂depth/∂p
-    Eigen::Matrix2d dnormal_dp;         // ∂normal/∂p
-};
-
-static bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p, Penetration& pen) {
-    double best = 1e18;
-    size_t seg = 0;
-    double tpar = 0;
-    for (size_t i = 0; i + 1 < w.size(); ++i) {
-        const Eigen::Vector2d d = w[i + 1] - w[i];
-        const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-        const double dist = (p - (w[i] + t * d)).squaredNorm();
-        if (dist < best) {
-            best = dist;
-            seg = i;
-            tpar = t;
-        }
-    }
-    if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
-    auto segNormal = [&](size_t i) {
-        const Eigen::Vector2d d = w[i + 1] - w[i];
-        return Eigen::Vector2d(-d.y(), d.x()).normalized();
-    };
-    auto vertexNormal = [&](size_t v) {
-        if (v == 0) return segNormal(0);
-        if (v + 1 == w.size()) return segNormal(v - 1);
-        return Eigen::Vector2d((segNormal(v - 1) + segNormal(v)).normalized());
-    };
-    const Eigen::Vector2d m = (1 - tpar) * vertexNormal(seg) + tpar * vertexNormal(seg + 1);
-    const Eigen::Vector2d d = w[seg + 1] - w[seg];
-    const Eigen::Vector2d foot = w[seg] + tpar * d;
-    pen.normal = m.normalized();
-    pen.depth = -(p - foot).dot(pen.normal);
-    if (!(pen.depth > 0 && std::sqrt(best) < 0.01)) return false;
-    // Derivatives: t = (p − w_i)·d/|d|² inside a segment (constant where the nearest point is a vertex).
-    pen.ddepth_dp = -pen.normal;
-    pen.dnormal_dp.setZero();
-    if (tpar > 0 && tpar < 1) {
-        const Eigen::Vector2d dt_dp = d / d.squaredNorm();
-        const Eigen::Matrix2d P = Eigen::Matrix2d::Identity() - pen.normal * pen.normal.transpose();
-        pen.dnormal_dp = P * (vertexNormal(seg + 1) - vertexNormal(seg)) * dt_dp.transpose() / m.norm();
-        const Eigen::Matrix2d dr_dp = Eigen::Matrix2d::Identity() - d * dt_dp.transpose();  // ∂(p − foot)/∂p
-        pen.ddepth_dp = -(dr_dp.transpose() * pen.normal + pen.dnormal_dp.transpose() * (p - foot));
-    }
-    return true;
-}
-
-// The penalty law, C¹ in the depth d: f = k·d²/(2δ) for d < δ, then k·(d − δ/2) (a kink at d = 0
-// makes Newton's matrix jump each time a node touches or leaves the wall).
-static void penalty(double k, double delta, double d, double& force, double& stiffness) {
-    if (d < delta) {
-        force = 0.5 * k * d * d / delta;
-        stiffness = k * d / delta;
-    } else {
-        force = k * (d - 0.5 * delta);
-        stiffness = k;
-    }
-}
-
-void TongueForces::addContact(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv,
-                              Report* report) const {
-    const double k0 = s_.contact_stiffness_n_m, c0 = s_.contact_damping_n_s_m;
-    if (report) report->wall_contact_force_n.assign(model_.walls.size(), 0.0);
-    for (size_t w = 0; w < model_.walls.size(); ++w)
-        for (int node : surface_nodes_) {
-            const auto& wall = model_.walls[w];
-            Penetration pen;
-            if (!wallPenetration(wall.points_m, x.segment<2>(2 * node), pen)) continue;
-            double force, k;
-            penalty(k0, s_.contact_onset_m, pen.depth, force, k);
-            // Normal damping −c·v_n·n, faded in with the penalty's stiffness (c·k/k₀) so it stays
-            // continuous: tissue against the palate is dissipative, and an undamped penalty rings
-            // at its own high frequency and forces tiny steps.
-            const Eigen::Vector2d vel = v.segment<2>(2 * node);
-            const double vn = vel.dot(pen.normal), c = c0 * k / k0;
-            const double dc_dd = pen.depth < s_.contact_onset_m ? c0 / s_.contact_onset_m : 0.0;
-            f.segment<2>(2 * node) += (force - c * vn) * pen.normal;
-            if (dfdx) {
-                const Eigen::Matrix2d J = k * pen.normal * pen.ddepth_dp.transpose() +
-                                          (force - c * vn) * pen.dnormal_dp -
-                                          dc_dd * vn * pen.normal * pen.ddepth_dp.transpose() -
-                                          c * pen.normal * (pen.dnormal_dp.transpose() * vel).transpose();
-                const Eigen::Matrix2d Jv = -c * pen.normal * pen.normal.transpose();
-                double* val = dfdx->valuePtr();
-                double* vval = dfdv->valuePtr();
-                for (int i = 0; i < 2; ++i)
-                    for (int j = 0; j < 2; ++j) {
-                        val[node_slot_[4 * node + 2 * i + j]] += J(i, j);
-                        vval[node_slot_[4 * node + 2 * i + j]] += Jv(i, j);
-                    }
-            }
-            if (report) {
-                report->penetration_m = std::max(report->penetration_m, pen.depth);
-                report->contact_force_n += force;
-                report->wall_contact_force_n[w] += force;
-            }
-        }
-}
-
 void TongueForces::evaluate(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m, Vector& f,
                             Derivatives* d, std::vector<double>* tension, Report* report) const {
     SparseMatrix* dfdx = d ? &d->dfdx : nullptr;
@@ -387,7 +276,13 @@ void TongueForces::evaluate(const Vector& x, const Vector& v, const std::vector<
         }
     }
     if (report) *report = Report{};
-    addContact(x, v, f, dfdx, dfdv, report);
+    WallContact::Totals contact;
+    contact_.add(x, v, f, dfdx, dfdv, report ? &contact : nullptr);
+    if (report) {
+        report->penetration_m = contact.penetration_m;
+        report->contact_force_n = contact.force_n;
+        report->wall_contact_force_n = std::move(contact.wall_force_n);
+    }
 }
 
 std::vector<double> TongueForces::add(const Vector& x, const Vector& v, const std::vector<double>& lambda_offset_m,

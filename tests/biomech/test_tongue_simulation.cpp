@@ -16,9 +16,10 @@ namespace {
 using test::model;
 
 // ∂f/∂x and ∂f/∂v of muscles (active, shortening and lengthening), hyoid springs and contact,
-// against central differences.
-TEST(TongueForces, JacobianMatchesFiniteDifferences) {
-    TongueForces forces(model(), ForceSettings{});
+// against central differences, in a state pushed 8.5 mm up into the palate (some contact).
+// Sets the state's contact force.
+void expectJacobianMatchesFiniteDifferences(const ForceSettings& settings, double& contact_force_n) {
+    TongueForces forces(model(), settings);
     std::vector<Eigen::Triplet<double>> entries;
     forces.patternEntries(entries);
     const int n = 2 * model().mesh.nodeCount();
@@ -70,6 +71,23 @@ TEST(TongueForces, JacobianMatchesFiniteDifferences) {
     }
     EXPECT_LT(worst_x, 1e-5 * Dx.cwiseAbs().maxCoeff());
     EXPECT_LT(worst_v, 1e-5 * std::max(1.0, Dv.cwiseAbs().maxCoeff()));
+    contact_force_n = rep.contact_force_n;
+}
+
+TEST(TongueForces, JacobianMatchesFiniteDifferences) {
+    double contact_n = 0;
+    expectJacobianMatchesFiniteDifferences(ForceSettings{}, contact_n);
+}
+
+// The same with contact at the surface curve's points between nodes (WallContact.h), in a state
+// where such points do touch: the first and second derivatives of the curve in its nodes.
+TEST(TongueForces, CurveContactJacobianMatchesFiniteDifferences) {
+    ForceSettings curve;
+    curve.contact_on_curve = true;
+    double with_curve = 0, nodes_only = 0;
+    expectJacobianMatchesFiniteDifferences(curve, with_curve);
+    expectJacobianMatchesFiniteDifferences(ForceSettings{}, nodes_only);
+    EXPECT_GT(with_curve, 1.5 * nodes_only) << "the state should press curve points between nodes";
 }
 
 // A fibre may pull the node it runs through onto its own bony insertion (HG does in /a/): at

@@ -7,8 +7,8 @@
 //    muscle's λ scaled by its rest length over the muscle's longest (tongue2d.md), so the
 //    command is one λ per muscle, given as an offset from rest (negative = activation);
 //  - hyoid springs pulling the hyoid-attached nodes to their rest positions;
-//  - wall contact: a C¹ penalty force (≈ k·d), with normal damping, along the wall's inner normal
-//    for a node that has penetrated the palate/velum/pharynx wall by d;
+//  - wall contact (WallContact.h): a C¹ penalty force (≈ k·d), with normal damping, along the
+//    wall's inner normal, at the surface nodes and the surface curve's points between them;
 //  - optional gravity.
 // Also the per-element stiffening of active muscle regions (Payan & Perrier 1997: E rises
 // linearly with activation from rest to ≈ 16× at maximal contraction).
@@ -18,6 +18,7 @@
 
 #include "glossa/biomech/FemBody.h"
 #include "glossa/biomech/TongueModel.h"
+#include "glossa/biomech/WallContact.h"
 
 namespace glossa::biomech {
 
@@ -44,9 +45,10 @@ struct MuscleLaw {
 
 struct ForceSettings {
     MuscleLaw muscle;
-    double contact_stiffness_n_m = 2e4;  // per node
+    double contact_stiffness_n_m = 2e4;  // per contact point (WallContact.h)
     double contact_onset_m = 2e-4;       // the penalty's quadratic onset (C¹ law)
-    double contact_damping_n_s_m = 10;   // normal damping per node: ≈ 2·√(k·m), critical for a surface node
+    double contact_damping_n_s_m = 10;   // normal damping per point: ≈ 2·√(k·m), critical for a surface node
+    bool contact_on_curve = false;       // contact also between the surface nodes (WallContact.h)
     bool gravity = false;
 };
 
@@ -124,8 +126,6 @@ private:
     double smoothedLength(const FiberData& fd, const Vector& x) const;
     void addFiber(const FiberData& fd, double lambda_offset, const Vector& x, const Vector& v, Vector& f,
                   SparseMatrix* dfdx, std::vector<RankOne>* low_rank, double& tension) const;
-    void addContact(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv,
-                    Report* report) const;
 
     const TongueModel& model_;
     ForceSettings s_;
@@ -134,7 +134,7 @@ private:
     double onset_shift_m_ = 0, onset_alpha_per_m2_ = 0;  // the force law's C¹ onset, from s_.muscle
     std::vector<FiberData> fibers_;
     std::vector<std::vector<int>> muscle_elements_;
-    std::vector<int> surface_nodes_;
+    WallContact contact_;
     std::vector<Eigen::Vector2d> hyoid_rest_;
     Eigen::Index bound_nonzeros_ = -1;  // of the bound pattern
     std::vector<int> node_slot_;        // per node: slots of its 2×2 diagonal block (xx, xy, yx, yy)
