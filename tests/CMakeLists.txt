@@ -88,6 +88,9 @@ if(GLOSSA_BUILD_BENCHMARKS)
   add_executable(probe_tolerance probes/probe_tolerance.cpp)
   target_link_libraries(probe_tolerance PRIVATE glossa_synth glossa_warnings)
   target_compile_definitions(probe_tolerance PRIVATE GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_executable(probe_surface probes/probe_surface.cpp)
+  target_link_libraries(probe_surface PRIVATE glossa_synth glossa_warnings)
+  target_compile_definitions(probe_surface PRIVATE GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 # The Python module (tools/python) against the program, with Debian's /usr/bin/python3; and the
