@@ -94,10 +94,14 @@ ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueM
     biomech::SimulationSettings ss;
     ss.frame_s = s.hold_s;  // only the held posture is needed
     ss.tolerance_m = s.tolerance_m;
+    ss.forces.contact_on_curve = s.contact_on_curve;
     biomech::TongueSimulation sim(model, ss);
     const VocalTract tract(model);
-    ClosureFit best;
-    best.cost = INFINITY;
+    // The penalised cost is what BOBYQA minimises; the fit returns the least effort among the
+    // candidates that meet every constraint (a penalty's optimum may violate one slightly), and
+    // the least cost only when none does.
+    ClosureFit best, feasible;
+    best.cost = feasible.cost = INFINITY;
     int n = 0;
     auto cost = [&](const std::vector<double>& q) {
         ++n;
@@ -114,30 +118,34 @@ ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueM
         if (force < s.contact_min_n) violation += std::pow(std::log(force / s.contact_min_n), 2);
         if (force > s.contact_max_n) violation += std::pow(std::log(force / s.contact_max_n), 2);
         const double value = effort + s.penalty_weight * violation;
-        if (value < best.cost) {
-            best.cost = value;
-            best.effort = effort;
-            best.violation = violation;
-            best.closure = c;
-            best.muscle_force_n = f.muscle_force_n;
-            best.target = start;
-            best.target.lambda_offset_m.clear();
+        auto keep = [&](ClosureFit& into) {
+            into.cost = value;
+            into.effort = effort;
+            into.violation = violation;
+            into.closure = c;
+            into.muscle_force_n = f.muscle_force_n;
+            into.target = start;
+            into.target.lambda_offset_m.clear();
             for (size_t m = 0; m < s.muscles.size(); ++m)
-                if (q[m] < -1e-4) best.target.lambda_offset_m[s.muscles[m]] = std::round(q[m] * 1e4) / 1e4;  // 0.1 mm
-        }
+                if (q[m] < -1e-4) into.target.lambda_offset_m[s.muscles[m]] = std::round(q[m] * 1e4) / 1e4;  // 0.1 mm
+        };
+        if (value < best.cost) keep(best);
+        if (violation == 0 && value < feasible.cost) keep(feasible);
         if (progress) progress(n, best.cost);
         return value;
     };
     minimiseBobyqa(p, lo, hi, 0.010, s.max_evaluations, cost);  // initial step: 10 mm of λ
-    best.evaluations = n;
-    return best;
+    ClosureFit out = feasible.cost < INFINITY ? feasible : best;
+    out.evaluations = n;
+    return out;
 }
 
 std::string closureFitCommand(const std::string& stop, const ClosureFitSettings& s, const std::string& start) {
     const ClosureFitSettings d;
     std::string command = "glossa fit " + stop + " --closure";
     if (!start.empty()) command += " --start " + start;
-    return command + fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m);
+    return command +
+           fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m, s.contact_on_curve);
 }
 
 std::string closureFitEntry(const std::string& stop, const ClosureFit& r, const scores::PhonemeTarget& stop_start,

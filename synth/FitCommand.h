@@ -11,7 +11,7 @@ namespace glossa::synth {
 // " --muscles A,B,…", " --max-evaluations N", " --tolerance MM", each only when not the default.
 inline std::string fitOptionText(const std::vector<std::string>& muscles,
                                  const std::vector<std::string>& default_muscles, int max_evaluations,
-                                 int default_max_evaluations, double tolerance_m) {
+                                 int default_max_evaluations, double tolerance_m, bool contact_on_curve) {
     std::string out;
     if (muscles != default_muscles) {
         out += " --muscles ";
@@ -23,6 +23,7 @@ inline std::string fitOptionText(const std::vector<std::string>& muscles,
         std::snprintf(buf, sizeof buf, " --tolerance %g", tolerance_m * 1e3);
         out += buf;
     }
+    if (contact_on_curve) out += " --contact curve";
     return out;
 }
 

@@ -77,6 +77,7 @@ private:
         biomech::SimulationSettings ss;
         ss.frame_s = s.hold_s;  // only the final posture is needed
         ss.tolerance_m = s.tolerance_m;
+        ss.forces.contact_on_curve = s.contact_on_curve;
         return ss;
     }
 };
@@ -174,7 +175,8 @@ std::string vowelFitCommand(const std::string& vowel, const std::array<double, 3
                   t[2], s.effort_weight);
     std::string command = buf;
     if (!start.empty()) command += " --start " + start;
-    command += fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m);
+    command +=
+        fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m, s.contact_on_curve);
     if (!s.fit_lips) command += " --no-lips";
     return command;
 }

@@ -20,6 +20,16 @@ inline void addToleranceOption(CLI::App* sub, double& tolerance_mm) {
         ->check(CLI::Range(1e-5, 1.0))
         ->capture_default_str();
 }
+// `--contact nodes|curve`: where wall contact acts (simulate, render, fit): at the tongue's
+// surface nodes, or also at the surface curve's points between them — the curve the area function
+// reads (biomech/WallContact.h).
+inline void addContactOption(CLI::App* sub, std::string& contact) {
+    sub->add_option("--contact", contact,
+                    "where the palate stops the tongue: 'nodes' (its surface nodes) or 'curve' (also the surface "
+                    "curve between them, which the area function reads)")
+        ->check(CLI::IsMember({"nodes", "curve"}))
+        ->capture_default_str();
+}
 Runner addTransferCommand(CLI::App& app);
 Runner addTubeCommand(CLI::App& app);
 Runner addFormantsCommand(CLI::App& app);

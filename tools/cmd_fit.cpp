@@ -21,7 +21,7 @@ namespace glossa::tools {
 namespace {
 
 struct FitOptions {
-    std::string vowel, start, muscles, output, report;
+    std::string vowel, start, muscles, output, report, contact = "nodes";
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
     double f1 = 0, f2 = 0, f3 = 0, effort = 0.001, tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
     int max_evaluations = 200;
@@ -87,6 +87,7 @@ int runClosureFit(const FitOptions& opt) {
     if (!opt.muscles.empty()) s.muscles = muscleList(opt.muscles, model);
     s.max_evaluations = opt.max_evaluations == FitOptions{}.max_evaluations ? s.max_evaluations : opt.max_evaluations;
     s.tolerance_m = 1e-3 * opt.tolerance_mm;
+    s.contact_on_curve = opt.contact == "curve";
     const bool tty = ::isatty(2);
     const synth::ClosureFit r = synth::fitClosure(from, model, s, [&](int n, double cost) {
         if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
@@ -133,6 +134,8 @@ Runner addFitCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(1, 5000));
     sub->add_flag("--no-lips", opt->no_lips, "keep the start's lip tube");
+    addToleranceOption(sub, opt->tolerance_mm);
+    addContactOption(sub, opt->contact);
     sub->add_option("-o,--output", opt->output, "write the fitted [phoneme.V] entry (TOML; default: standard output)");
     sub->add_option("--report", opt->report,
                     "fit report CSV: targets, achieved formants, effort, evaluations, tongue contour");
@@ -151,6 +154,7 @@ Runner addFitCommand(CLI::App& app) {
         s.max_evaluations = opt->max_evaluations;
         s.fit_lips = !opt->no_lips;
         s.tolerance_m = 1e-3 * opt->tolerance_mm;
+        s.contact_on_curve = opt->contact == "curve";
         const std::array<double, 3> t{opt->f1, opt->f2, opt->f3};
         const bool tty = ::isatty(2);
         const synth::VowelFit r = synth::fitVowel(t, from, model, s, [&](int n, double cost) {

@@ -29,6 +29,7 @@ namespace {
 struct RenderOptions {
     std::string score, wav = "out.wav", formants, areas, motion, textgrid, contours, forces, commands, svg, html;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
+    std::string contact = "nodes";
     double rate = 1, fs_hz = 44100, frame_s = 0.005, tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
     uint64_t seed = 1;
     bool float_wav = false, no_noise = false, stats = false;
@@ -101,6 +102,7 @@ Runner addRenderCommand(CLI::App& app) {
     sub->add_option("--seed", opt->seed, "noise seed (renders are bit-identical for a seed)")->capture_default_str();
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
     addToleranceOption(sub, opt->tolerance_mm);
+    addContactOption(sub, opt->contact);
     sub->add_option("--targets", opt->targets, "phoneme target table (TOML)")->capture_default_str();
     sub->add_option("--full-scale-pa", opt->full_scale_pa,
                     "calibrated WAV: this pressure (Pa at 1 m) is full scale (default: peak −1 dBFS)");
@@ -132,6 +134,7 @@ Runner addRenderCommand(CLI::App& app) {
         s.articulation.rate = opt->rate;
         s.simulation.frame_s = opt->frame_s;
         s.simulation.tolerance_m = 1e-3 * opt->tolerance_mm;
+        s.simulation.forces.contact_on_curve = opt->contact == "curve";
         s.render.sample_rate_hz = opt->fs_hz;
         s.render.noise.seed = opt->seed;
         if (opt->no_noise) {

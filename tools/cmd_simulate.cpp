@@ -22,6 +22,7 @@ struct SimulateOptions {
     std::string commands, motion, contours, model = biomech::defaultTongueModelPath();
     double frame_s = 0.005, max_duration_s = kDefaultMaxDuration_s;
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
+    std::string contact = "nodes";
     bool stats = false;
 };
 
@@ -41,6 +42,7 @@ Runner addSimulateCommand(CLI::App& app) {
     sub->add_option("--contours", opt->contours, "tongue surface contours, root → tip: time_s,point,x_mm,y_mm");
     sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
     addToleranceOption(sub, opt->tolerance_mm);
+    addContactOption(sub, opt->contact);
     sub->add_flag("--stats", opt->stats, "print the integrator's counters (SUNDIALS IDA) on standard error");
     sub->add_option("--max-duration", opt->max_duration_s, "latest command time accepted, s (refused before any work)")
         ->capture_default_str()
@@ -56,6 +58,7 @@ Runner addSimulateCommand(CLI::App& app) {
         biomech::SimulationSettings settings;
         settings.frame_s = opt->frame_s;
         settings.tolerance_m = 1e-3 * opt->tolerance_mm;
+        settings.forces.contact_on_curve = opt->contact == "curve";
         biomech::TongueSimulation sim(model, settings);
         const MotorCommands commands = readMotorCommands(opt->commands, sim.forces().muscleNames());
         const double t_end = commands.time_s.back();

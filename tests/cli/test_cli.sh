@@ -230,6 +230,18 @@ if [ "${GLOSSA_CLI_QUICK:-0}" != 1 ]; then
 { printf '[phoneme._]\nglottis = "silent"\n'; cat "$T/fit_a.toml"; } >"$T/fitted.toml"
 printf '0 0.1 _\n0.1 0.3 a\n0.3 0.4 _\n' >"$T/a.score"
 "$G" render "$T/a.score" --targets "$T/fitted.toml" -o "$T/fitted.wav" 2>"$T/err" && ok || bad "render with a fitted entry: $(cat "$T/err")"
+# The entry's source is the command that made it, runnable as written (its integrator and
+# contact settings included).
+"$G" fit a --F1 600 --F2 1200 --F3 2600 --muscles HG --no-lips --max-evaluations 2 --tolerance 0.01 --contact curve \
+  -o "$T/fit_t.toml" 2>"$T/err"
+src=$(sed -n 's/^source = "glossa \(.*\) → .*/\1/p' "$T/fit_t.toml")
+grep -q -- "--tolerance 0.01" <<<"$src" && grep -q -- "--contact curve" <<<"$src" \
+  && "$G" $src -o "$T/fit_t2.toml" 2>"$T/err" && cmp -s "$T/fit_t.toml" "$T/fit_t2.toml" \
+  && ok || bad "fit: the recorded command '$src' runs again to the same entry: $(cat "$T/err")"
+"$G" render "$T/a.score" --targets "$T/fitted.toml" --contact curve -o "$T/curve.wav" 2>"$T/err" && [ -s "$T/curve.wav" ] \
+  && ok || bad "render --contact curve: $(cat "$T/err")"
+"$G" render "$T/a.score" --contact sides -o "$T/sides.wav" 2>"$T/err"; rc=$?
+[ $rc -ne 0 ] && [ ! -e "$T/sides.wav" ] && ok || bad "render --contact of an unknown kind: exit $rc"
 fi
 "$G" fit k --F1 600 --F2 1200 --F3 2600 >/dev/null 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && ok || bad "fit of a stop: exit $rc '$(cat "$T/err")'"

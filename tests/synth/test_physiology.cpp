@@ -120,3 +120,18 @@ TEST(MuscleForces, RendersStayWithinTheMaximalForces) {
         }
     }
 }
+
+// The closure fit returns the least effort among the candidates that meet every constraint,
+// not the penalised optimum: with a penalty too weak to hold them, BOBYQA wanders to relaxed
+// tongues that no longer close, and the fit must still return a closing one (here the start,
+// the shipped /k/, is such a candidate).
+TEST(ClosureFit, ReturnsAFeasibleCandidateWhenThePenaltyIsTooWeakToHoldTheConstraints) {
+    synth::ClosureFitSettings s;
+    s.penalty_weight = 1e-6;
+    s.max_evaluations = 20;
+    const synth::ClosureFit r = synth::fitClosure(table().at("k"), model(), s);
+    EXPECT_EQ(r.violation, 0.0);
+    EXPECT_TRUE(r.closure.occluded);
+    EXPECT_GE(r.closure.contact_force_n, s.contact_min_n);
+    EXPECT_LE(r.closure.contact_force_n, s.contact_max_n);
+}

@@ -27,6 +27,7 @@ struct VowelFitSettings {
     int max_evaluations = 200;
     double ramp_s = 0.1, hold_s = 0.35;
     double tolerance_m = biomech::SimulationSettings{}.tolerance_m;  // the tongue integrator's
+    bool contact_on_curve = false;                                   // ForceSettings::contact_on_curve
     void validate() const;                                           // throws std::invalid_argument
 };
 
