@@ -2,7 +2,7 @@
 """rate_study.py — the seed paper's speaking-rate experiment (Perrier et al. 2003, §3.2).
 
     tools/rate_study.py [--glossa build/tools/glossa] [--rates 1,1.5,2,3] [--out out/rate_study]
-                        [--praat ../shared/tools/praat/measure.sh]
+                        [--praat ../shared/tools/praat/measure.sh] [--targets TABLE] [--contact nodes|curve]
 
 Renders /kak/ and /kik/ (scores/examples) at each rate with the same targets (`glossa render
 --rate`), then writes OUT/rate_study.csv — per score and rate: the vowel's formants over its
@@ -38,11 +38,12 @@ def praat_medians(praat, wav, t0, t1):
     return [col(k) for k in (1, 2, 3)]
 
 
-def render(glossa, score, rate, out, tag, targets):
+def render(glossa, score, rate, out, tag, targets, contact):
     files = {k: os.path.join(out, f"{tag}.{k}") for k in ("wav", "areaformants.csv", "motion.csv", "contours.csv", "TextGrid", "forces.csv")}
     subprocess.run([glossa, "render", score, "-o", files["wav"], "--rate", str(rate), "--formants", files["areaformants.csv"],
                     "--motion", files["motion.csv"], "--contours", files["contours.csv"], "--textgrid", files["TextGrid"],
-                    "--forces", files["forces.csv"]] + (["--targets", targets] if targets else []), check=True)
+                    "--forces", files["forces.csv"], "--contact", contact] + (["--targets", targets] if targets else []),
+                   check=True)
     subprocess.run([glossa, "formants", files["wav"], "-o", os.path.join(out, f"{tag}.audioformants.csv")], check=True)
     files["audioformants.csv"] = os.path.join(out, f"{tag}.audioformants.csv")
     return files
@@ -120,6 +121,8 @@ def main():
                     help="Praat harness (measure.sh WAV OUT.csv CEILING); skipped when absent")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "rate_study"))
     ap.add_argument("--targets", help="phoneme target table (default: glossa's scores/data/targets.toml)")
+    ap.add_argument("--contact", default="nodes", choices=["nodes", "curve"],
+                    help="where the palate stops the tongue (glossa render --contact)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     rates = [float(r) for r in a.rates.split(",")]
@@ -129,12 +132,12 @@ def main():
     if praat:  # the reference schwa: the rest posture sustained, by Praat over its middle half
         sc = os.path.join(a.out, "schwa.score")
         with open(sc, "w") as fh: fh.write("0 0.1 _\n0.1 0.6 @\n0.6 0.7 _\nf0 0 120\nf0 0.7 100\n")
-        sf = render(a.glossa, sc, 1, a.out, "schwa", a.targets)
+        sf = render(a.glossa, sc, 1, a.out, "schwa", a.targets, a.contact)
         schwa = praat_medians(praat, sf["wav"], 0.225, 0.475)
     for name, vowel in (("kak", "a"), ("kik", "i")):
         results[name] = []
         for rate in rates:
-            files = render(a.glossa, os.path.join(ROOT, "scores", "examples", f"{name}.score"), rate, a.out, f"{name}_rate{rate:g}", a.targets)
+            files = render(a.glossa, os.path.join(ROOT, "scores", "examples", f"{name}.score"), rate, a.out, f"{name}_rate{rate:g}", a.targets, a.contact)
             v0, v1 = vowel_interval(files["TextGrid"], vowel)
             q = 0.25 * (v1 - v0)
             audio, exact = medians(files["audioformants.csv"], v0 + q, v1 - q), medians(files["areaformants.csv"], v0 + q, v1 - q)

@@ -61,6 +61,21 @@ gtest_rows() {  # binary filter
   awk -F, 'NR == 1 { printf "| score | setting | tolerance (mm) | velocity time (s) | steps | residuals | linear setups | error-test / convergence failures | tongue × real time | contours (mm) | F1–F3 (%%) | worst |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $8, $10, $11, $12, $13, $14, $15 }' "$T/probe.csv"
   echo
+  echo "## Where the tongue's surface meets the palate"
+  echo
+  echo "\`build/tests/probe_surface [--contact curve] kak kik kuk held-k held-o\`: per segment (its lead included)"
+  echo "the narrowest section and the contact force then, the deepest point of the surface curve (the"
+  echo "one the area function reads) behind the palate–velum–pharynx wall, the chord it lies on, how"
+  echo "deep the nodes are then (negative: in front of the wall), and the largest contact force; with"
+  echo "contact at the surface nodes (the default) and with \`--contact curve\` (WallContact.h), both"
+  echo "with the shipped targets. held-P: P held 0.7 s."
+  echo
+  for contact in nodes curve; do
+    "$B/tests/probe_surface" --contact $contact kak kik kuk held-k held-o >"$T/surface.csv"
+    awk -F, -v c=$contact 'NR == 1 { if (c == "nodes") printf "| contact | score | segment | narrowest (cm²) at s | contact then (N) | curve behind the wall (mm) at (x, y mm) | chord (mm) | nodes (mm) | largest contact (N) |\n|---|---|---|---|---|---|---|---|---|\n"; next }
+           { printf "| %s | %s | %s | %s at %s | %s | %s at (%s, %s) | %s | %s | %s |\n", c, $1, $2, $6, $5, $7, $9, $10, $11, $12, $13, $14 }' "$T/surface.csv"
+  done
+  echo
   echo "## Speed"
   echo
   echo "Google Benchmark, Release build. CPU time is the process's own (steadier on a shared machine"

@@ -1,4 +1,5 @@
-// Where the tongue's surface meets the palate in each stop: build/tests/probe_surface [SCORE…]
+// Where the tongue's surface meets the palate: build/tests/probe_surface [--contact curve]
+//                                                [--targets TABLE] [SCORE | held-P …]
 //
 // Contact acts on the tongue's surface nodes (biomech::TongueForces, 5–18 mm apart), while the
 // area function reads the centripetal Catmull–Rom curve through them (biomech::refinedSurface).
@@ -73,17 +74,28 @@ scores::Score scoreNamed(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::vector<std::string> names(argv + 1, argv + argc);
+    std::vector<std::string> names;
+    std::string table = scores::defaultTargetTablePath();
+    synth::SpeechSettings settings;
+    for (int k = 1; k < argc; ++k) {
+        const std::string a = argv[k];
+        if (a == "--contact" && k + 1 < argc)
+            settings.simulation.forces.contact_on_curve = std::string(argv[++k]) == "curve";
+        else if (a == "--targets" && k + 1 < argc)
+            table = argv[++k];
+        else
+            names.push_back(a);
+    }
     if (names.empty()) names = {"kak", "kik", "kuk", "held-k"};
     const auto model = biomech::readTongueModel(biomech::defaultTongueModelPath());
-    const auto targets = scores::readTargetTable(scores::defaultTargetTablePath());
+    const auto targets = scores::readTargetTable(table);
     const synth::VocalTract tract(model);
     const auto& wall = model.walls.front().points_m;
     std::printf(
         "score,segment,start_s,end_s,narrowest_s,min_area_cm2,contact_n,deepest_s,curve_depth_mm,curve_x_mm,curve_y_mm,"
         "chord_mm,node_depth_mm,max_contact_n\n");
     for (const auto& name : names) {
-        const synth::Speech s = synth::scoreToSpeech(scoreNamed(name), targets, model, synth::SpeechSettings{});
+        const synth::Speech s = synth::scoreToSpeech(scoreNamed(name), targets, model, settings);
         const auto& segs = s.articulation.segments;
         for (size_t i = 0; i < segs.size(); ++i) {
             if (segs[i].phoneme == "_") continue;
