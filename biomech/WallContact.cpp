@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/SurfaceCurve.h"
 #include "glossa/biomech/TongueSurface.h"
 
@@ -24,19 +25,9 @@ struct Penetration {
 };
 
 bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p, Penetration& pen) {
-    double best = 1e18;
-    size_t seg = 0;
-    double tpar = 0;
-    for (size_t i = 0; i + 1 < w.size(); ++i) {
-        const Eigen::Vector2d d = w[i + 1] - w[i];
-        const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-        const double dist = (p - (w[i] + t * d)).squaredNorm();
-        if (dist < best) {
-            best = dist;
-            seg = i;
-            tpar = t;
-        }
-    }
+    const PolylinePoint near = nearestOnPolyline(w, p);
+    const double best = near.distance2, tpar = near.t;
+    const size_t seg = near.segment;
     if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
     auto segNormal = [&](size_t i) {
         const Eigen::Vector2d d = w[i + 1] - w[i];

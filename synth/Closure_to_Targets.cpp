@@ -8,6 +8,7 @@
 #include "Bobyqa.h"
 #include "FitCommand.h"
 #include "glossa/InputError.h"
+#include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/TongueModes.h"
 #include "glossa/synth/VocalTract.h"
 
@@ -17,18 +18,10 @@ namespace {
 
 // Arc length along a polyline of the point nearest p.
 double arcPosition(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p) {
-    double best = 1e18, arc = 0, at = 0;
-    for (size_t i = 0; i + 1 < w.size(); ++i) {
-        const Eigen::Vector2d d = w[i + 1] - w[i];
-        const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-        const double dist = (p - (w[i] + t * d)).squaredNorm();
-        if (dist < best) {
-            best = dist;
-            at = arc + t * d.norm();
-        }
-        arc += d.norm();
-    }
-    return at;
+    const biomech::PolylinePoint near = biomech::nearestOnPolyline(w, p);
+    double arc = 0;
+    for (size_t i = 0; i < near.segment; ++i) arc += (w[i + 1] - w[i]).norm();
+    return arc + near.t * (w[near.segment + 1] - w[near.segment]).norm();
 }
 
 const biomech::Wall& palateWall(const biomech::TongueModel& model) {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/biomech/TongueSurface.h"
 #include "glossa/synth/VocalTract.h"
@@ -33,13 +34,7 @@ struct Variant {
 };
 
 double wallDistance(const std::vector<Eigen::Vector2d>& wall, const Eigen::Vector2d& p) {
-    double best = 1e9;
-    for (size_t i = 0; i + 1 < wall.size(); ++i) {
-        const Eigen::Vector2d d = wall[i + 1] - wall[i];
-        const double t = std::clamp((p - wall[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-        best = std::min(best, (p - (wall[i] + t * d)).norm());
-    }
-    return best;
+    return std::sqrt(nearestOnPolyline(wall, p).distance2);
 }
 
 void run(const Variant& v, const std::vector<std::string>& muscles, const std::vector<double>& lambda_m) {

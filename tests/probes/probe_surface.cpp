@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/SurfaceCurve.h"
 #include "glossa/scores/PhonemeTargets.h"
 #include "glossa/scores/Score.h"
@@ -30,17 +31,9 @@ namespace {
 // Signed distance of p behind a wall polyline whose tract side is on the left of its direction
 // (as biomech's contact reads it): the nearest segment's outward normal decides the sign.
 double depthBehind(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p) {
-    double best = 1e18, depth = -1e18;
-    for (size_t i = 0; i + 1 < w.size(); ++i) {
-        const Eigen::Vector2d d = w[i + 1] - w[i];
-        const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-        const Eigen::Vector2d r = p - (w[i] + t * d);
-        if (r.squaredNorm() < best) {
-            best = r.squaredNorm();
-            depth = -r.dot(Eigen::Vector2d(-d.y(), d.x()).normalized());
-        }
-    }
-    return depth;
+    const biomech::PolylinePoint near = biomech::nearestOnPolyline(w, p);
+    const Eigen::Vector2d d = w[near.segment + 1] - w[near.segment];
+    return -(p - (w[near.segment] + near.t * d)).dot(Eigen::Vector2d(-d.y(), d.x()).normalized());
 }
 
 struct Deepest {

@@ -1,0 +1,30 @@
+// The point of a wall polyline nearest a given point: the one search that contact, the stop
+// planner and the probes share.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace glossa::biomech {
+
+struct PolylinePoint {
+    size_t segment = 0;       // w[segment] → w[segment + 1]
+    double t = 0;             // fraction along it, in [0, 1]
+    double distance2 = 1e18;  // squared distance to it, m²
+};
+
+// The first nearest point (ties go to the earlier segment); w needs ≥ 2 points.
+inline PolylinePoint nearestOnPolyline(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p) {
+    PolylinePoint best;
+    for (size_t i = 0; i + 1 < w.size(); ++i) {
+        const Eigen::Vector2d d = w[i + 1] - w[i];
+        const double t = std::clamp((p - w[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        const double dist = (p - (w[i] + t * d)).squaredNorm();
+        if (dist < best.distance2) best = {i, t, dist};
+    }
+    return best;
+}
+
+}  // namespace glossa::biomech
