@@ -65,17 +65,19 @@ struct PointForce {
 };
 
 // The penalty law, C¹ in the depth d: f = k·d²/(2δ) for d < δ, then k·(d − δ/2) (a kink at d = 0
-// makes Newton's matrix jump each time a node touches or leaves the wall). Normal damping −c·u_n·n,
-// faded in with the penalty's stiffness (c·k/k₀) so it stays continuous: tissue against the
-// palate is dissipative, and an undamped penalty rings at its own high frequency and forces tiny
-// steps.
+// makes Newton's matrix jump each time a node touches or leaves the wall). Normal damping −c·u_n·n:
+// tissue against the palate is dissipative, and an undamped penalty rings at its own high
+// frequency and forces tiny steps. c fades in over the same onset, C¹ too (c₀·(3q² − 2q³),
+// q = d/δ): faded in linearly, as the stiffness is, its slope jumped at d = δ, and a moving
+// contact point crossing δ needed IDA steps below its 1-µs minimum.
 PointForce pointForce(const ContactLaw& law, const Penetration& pen, const Eigen::Vector2d& u) {
     const double k0 = law.stiffness_n_m, delta = law.onset_m, d = pen.depth;
     PointForce r;
     const double force = d < delta ? 0.5 * k0 * d * d / delta : k0 * (d - 0.5 * delta);
     const double k = d < delta ? k0 * d / delta : k0;
-    const double un = u.dot(pen.normal), c = law.damping_n_s_m * k / k0;
-    const double dc_dd = d < delta ? law.damping_n_s_m / delta : 0.0;
+    const double q = std::min(d / delta, 1.0);
+    const double un = u.dot(pen.normal), c = law.damping_n_s_m * q * q * (3 - 2 * q);
+    const double dc_dd = d < delta ? law.damping_n_s_m * 6 * q * (1 - q) / delta : 0.0;
     r.f = (force - c * un) * pen.normal;
     r.dfdp = k * pen.normal * pen.ddepth_dp.transpose() + (force - c * un) * pen.dnormal_dp -
              dc_dd * un * pen.normal * pen.ddepth_dp.transpose() -

@@ -28,7 +28,7 @@ target_link_libraries(test_core PRIVATE glossa_core GTest::gtest_main glossa_war
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 
 add_executable(test_biomech biomech/test_fem.cpp biomech/test_tongue_model.cpp biomech/test_tongue_simulation.cpp
-  biomech/test_tongue_dynamics.cpp biomech/test_movements.cpp)
+  biomech/test_tongue_dynamics.cpp biomech/test_movements.cpp biomech/test_wall_contact.cpp)
 target_link_libraries(test_biomech PRIVATE glossa_biomech GTest::gtest_main glossa_warnings)
 gtest_discover_tests(test_biomech DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
