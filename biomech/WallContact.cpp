@@ -5,7 +5,6 @@
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/SurfaceCurve.h"
 #include "glossa/biomech/TongueSurface.h"
 
@@ -16,19 +15,49 @@ namespace {
 // the left of its direction. The normal is continuous along the wall — the vertex pseudo-normals
 // (mean of the two segment normals) interpolated linearly along each segment — because a normal
 // that jumps where the nearest point passes a vertex makes the contact force jump too, and
-// Newton then chatters between the two sides (docs/tongue-model.md). A point whose nearest wall
-// point is an open end of the polyline has no contact.
+// Newton then chatters between the two sides (docs/tongue-model.md). The foot of p is where that
+// normal field passes through p (p − foot ∥ n(foot)), not the nearest wall point: behind a vertex
+// where the wall turns away from the tract the nearest point jumps from one segment to the next
+// across the bisector, and the depth measured along the interpolated normal jumped with it (by
+// ≈ 1 % at 0.2 mm: IDA stalled there). Along the normal field the foot moves continuously
+// through vertices. A point whose foot is an open end of the polyline has no contact.
 struct Penetration {
     double depth = 0;
     Eigen::Vector2d normal, ddepth_dp;  // ∂depth/∂p
     Eigen::Matrix2d dnormal_dp;         // ∂normal/∂p
 };
 
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// The foot of p on segment i along the interpolated normal m(t) = n_i + t·(n_{i+1} − n_i):
+// cross(p − w_i − t·d, m(t)) = 0, a quadratic in t; the root in [0, 1] nearest p, or none.
+bool normalFoot(const Eigen::Vector2d& a, const Eigen::Vector2d& d, const Eigen::Vector2d& n0,
+                const Eigen::Vector2d& dn, double& t) {
+    const double A = -cross2(d, dn), B = cross2(a, dn) - cross2(d, n0), C = cross2(a, n0);
+    double roots[2];
+    int count = 0;
+    if (std::abs(A) < 1e-12 * (std::abs(B) + std::abs(C)) || A == 0) {
+        if (B != 0) roots[count++] = -C / B;
+    } else {
+        const double disc = B * B - 4 * A * C;
+        if (disc >= 0) {
+            const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));  // stable roots
+            roots[count++] = q / A;
+            if (q != 0) roots[count++] = C / q;
+        }
+    }
+    bool found = false;
+    double best = 1e18;
+    for (int k = 0; k < count; ++k)
+        if (roots[k] >= 0 && roots[k] <= 1 && (a - roots[k] * d).squaredNorm() < best) {
+            best = (a - roots[k] * d).squaredNorm();
+            t = roots[k];
+            found = true;
+        }
+    return found;
+}
+
 bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p, Penetration& pen) {
-    const PolylinePoint near = nearestOnPolyline(w, p);
-    const double best = near.distance2, tpar = near.t;
-    const size_t seg = near.segment;
-    if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
     auto segNormal = [&](size_t i) {
         const Eigen::Vector2d d = w[i + 1] - w[i];
         return Eigen::Vector2d(-d.y(), d.x()).normalized();
@@ -38,22 +67,37 @@ bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2
         if (v + 1 == w.size()) return segNormal(v - 1);
         return Eigen::Vector2d((segNormal(v - 1) + segNormal(v)).normalized());
     };
-    const Eigen::Vector2d m = (1 - tpar) * vertexNormal(seg) + tpar * vertexNormal(seg + 1);
-    const Eigen::Vector2d d = w[seg + 1] - w[seg];
-    const Eigen::Vector2d foot = w[seg] + tpar * d;
-    pen.normal = m.normalized();
-    pen.depth = -(p - foot).dot(pen.normal);
-    if (!(pen.depth > 0 && std::sqrt(best) < 0.01)) return false;
-    // Derivatives: t = (p − w_i)·d/|d|² inside a segment (constant where the nearest point is a vertex).
-    pen.ddepth_dp = -pen.normal;
-    pen.dnormal_dp.setZero();
-    if (tpar > 0 && tpar < 1) {
-        const Eigen::Vector2d dt_dp = d / d.squaredNorm();
-        const Eigen::Matrix2d P = Eigen::Matrix2d::Identity() - pen.normal * pen.normal.transpose();
-        pen.dnormal_dp = P * (vertexNormal(seg + 1) - vertexNormal(seg)) * dt_dp.transpose() / m.norm();
-        const Eigen::Matrix2d dr_dp = Eigen::Matrix2d::Identity() - d * dt_dp.transpose();  // ∂(p − foot)/∂p
-        pen.ddepth_dp = -(dr_dp.transpose() * pen.normal + pen.dnormal_dp.transpose() * (p - foot));
+    // The foot nearest p among the segments near it (within 10 mm of their nearest point).
+    size_t seg = 0;
+    double tpar = 0, best = 1e18;
+    for (size_t i = 0; i + 1 < w.size(); ++i) {
+        const Eigen::Vector2d d = w[i + 1] - w[i], a = p - w[i];
+        const double tn = std::clamp(a.dot(d) / d.squaredNorm(), 0.0, 1.0);
+        if ((a - tn * d).squaredNorm() > 1e-4) continue;
+        double t;
+        if (!normalFoot(a, d, vertexNormal(i), vertexNormal(i + 1) - vertexNormal(i), t)) continue;
+        if ((a - t * d).squaredNorm() < best) {
+            best = (a - t * d).squaredNorm();
+            seg = i;
+            tpar = t;
+        }
     }
+    if (best >= 1e-4) return false;  // no foot within 10 mm
+    if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
+    const Eigen::Vector2d n0 = vertexNormal(seg), dn = vertexNormal(seg + 1) - n0;
+    const Eigen::Vector2d m = n0 + tpar * dn;
+    const Eigen::Vector2d d = w[seg + 1] - w[seg];
+    const Eigen::Vector2d r = p - (w[seg] + tpar * d);  // foot → p
+    pen.normal = m.normalized();
+    pen.depth = -r.dot(pen.normal);
+    if (!(pen.depth > 0)) return false;
+    // Derivatives: t(p) from g = cross(r, m(t)) = 0, ∇t = −∂g/∂p / ∂g/∂t with ∂g/∂p = (m_y, −m_x)
+    // and ∂g/∂t = cross(−d, m) + cross(r, dn).
+    const Eigen::Vector2d dt_dp = -Eigen::Vector2d(m.y(), -m.x()) / (cross2(-d, m) + cross2(r, dn));
+    const Eigen::Matrix2d P = Eigen::Matrix2d::Identity() - pen.normal * pen.normal.transpose();
+    pen.dnormal_dp = P * dn * dt_dp.transpose() / m.norm();
+    const Eigen::Matrix2d dr_dp = Eigen::Matrix2d::Identity() - d * dt_dp.transpose();  // ∂(p − foot)/∂p
+    pen.ddepth_dp = -(dr_dp.transpose() * pen.normal + pen.dnormal_dp.transpose() * r);
     return true;
 }
 

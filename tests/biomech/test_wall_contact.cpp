@@ -66,4 +66,38 @@ TEST(WallContact, ForceOfAMovingPointIsContinuouslyDifferentiableAtTheOnset) {
                                                                  << K_above;
 }
 
+// Behind a vertex where the wall turns towards the tract, the nearest wall point jumps from one
+// segment to the next across the bisector; the depth, measured from the foot along the wall's
+// interpolated normal field, must not jump with it. A node 0.2 mm behind every interior vertex of
+// every wall, moved 1 nm to either side of the vertex normal: the depths agree to O(nm).
+TEST(WallContact, DepthIsContinuousBehindEveryVertex) {
+    const TongueModel& m = model();
+    WallContact contact(m, ContactLaw{});
+    const int n = 2 * m.mesh.nodeCount(), node = findTongueSurface(m.mesh).contour[5];
+    auto depthAt = [&](const Eigen::Vector2d& p) {
+        Vector x(n), v = Vector::Zero(n), f = Vector::Zero(n);
+        for (int k = 0; k < m.mesh.nodeCount(); ++k) x.segment<2>(2 * k) = m.mesh.nodes_m[k];
+        x.segment<2>(2 * node) = p;
+        WallContact::Totals t;
+        contact.add(x, v, f, nullptr, nullptr, &t);
+        return t.penetration_m;
+    };
+    double worst = 0;
+    int tested = 0;
+    for (const auto& wall : m.walls) {
+        const auto& w = wall.points_m;
+        for (size_t i = 1; i + 1 < w.size(); ++i) {
+            const Eigen::Vector2d a = (w[i] - w[i - 1]).normalized(), b = (w[i + 1] - w[i]).normalized();
+            const Eigen::Vector2d nv = (Eigen::Vector2d(-a.y(), a.x()) + Eigen::Vector2d(-b.y(), b.x())).normalized();
+            const Eigen::Vector2d tangent(nv.y(), -nv.x()), behind = w[i] - 2e-4 * nv;
+            const double before = depthAt(behind - 1e-9 * tangent), after = depthAt(behind + 1e-9 * tangent);
+            if (before <= 0 || after <= 0) continue;  // not the deepest point (another wall, an open end)
+            worst = std::max(worst, std::abs(after - before));
+            ++tested;
+        }
+    }
+    ASSERT_GT(tested, 40);
+    EXPECT_LT(worst, 1e-8) << "the largest jump in depth across a vertex's bisector, m";
+}
+
 }  // namespace

@@ -1,5 +1,6 @@
-// The point of a wall polyline nearest a given point: the one search that contact, the stop
-// planner and the probes share.
+// The point of a wall polyline nearest a given point: the one search that the stop planner, the
+// probes and the tests share (contact projects along the wall's normal field instead,
+// WallContact.cpp).
 #pragma once
 #include <algorithm>
 #include <cmath>
