@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "glossa/biomech/SurfaceCurve.h"
@@ -57,16 +58,9 @@ bool normalFoot(const Eigen::Vector2d& a, const Eigen::Vector2d& d, const Eigen:
     return found;
 }
 
-bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p, Penetration& pen) {
-    auto segNormal = [&](size_t i) {
-        const Eigen::Vector2d d = w[i + 1] - w[i];
-        return Eigen::Vector2d(-d.y(), d.x()).normalized();
-    };
-    auto vertexNormal = [&](size_t v) {
-        if (v == 0) return segNormal(0);
-        if (v + 1 == w.size()) return segNormal(v - 1);
-        return Eigen::Vector2d((segNormal(v - 1) + segNormal(v)).normalized());
-    };
+// vn: the wall's vertex pseudo-normals (the mean of the two segments' normals, one at an end).
+bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const std::vector<Eigen::Vector2d>& vn,
+                     const Eigen::Vector2d& p, Penetration& pen) {
     // The foot nearest p among the segments near it (within 10 mm of their nearest point).
     size_t seg = 0;
     double tpar = 0, best = 1e18;
@@ -75,7 +69,7 @@ bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2
         const double tn = std::clamp(a.dot(d) / d.squaredNorm(), 0.0, 1.0);
         if ((a - tn * d).squaredNorm() > 1e-4) continue;
         double t;
-        if (!normalFoot(a, d, vertexNormal(i), vertexNormal(i + 1) - vertexNormal(i), t)) continue;
+        if (!normalFoot(a, d, vn[i], vn[i + 1] - vn[i], t)) continue;
         if ((a - t * d).squaredNorm() < best) {
             best = (a - t * d).squaredNorm();
             seg = i;
@@ -84,7 +78,7 @@ bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2
     }
     if (best >= 1e-4) return false;  // no foot within 10 mm
     if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
-    const Eigen::Vector2d n0 = vertexNormal(seg), dn = vertexNormal(seg + 1) - n0;
+    const Eigen::Vector2d n0 = vn[seg], dn = vn[seg + 1] - n0;
     const Eigen::Vector2d m = n0 + tpar * dn;
     const Eigen::Vector2d d = w[seg + 1] - w[seg];
     const Eigen::Vector2d r = p - (w[seg] + tpar * d);  // foot → p
@@ -176,6 +170,24 @@ CurvePoint differentiate(const std::array<int, 4>& nodes, const Vector& x, int k
 }  // namespace
 
 WallContact::WallContact(const TongueModel& model, const ContactLaw& law) : model_(model), law_(law) {
+    // Each wall's vertex pseudo-normals: the mean of the two segments' normals (one at an end).
+    for (const auto& wall : model.walls) {
+        const auto& w = wall.points_m;
+        auto segNormal = [&](size_t i) {
+            const Eigen::Vector2d d = w[i + 1] - w[i];
+            return Eigen::Vector2d(-d.y(), d.x()).normalized();
+        };
+        WallShape g{&w, {}};
+        for (size_t v = 0; v < w.size(); ++v) {
+            if (v == 0)
+                g.vertex_normals.push_back(segNormal(0));
+            else if (v + 1 == w.size())
+                g.vertex_normals.push_back(segNormal(v - 1));
+            else
+                g.vertex_normals.push_back((segNormal(v - 1) + segNormal(v)).normalized());
+        }
+        walls_.push_back(std::move(g));
+    }
     for (const auto& [n, nb] : boundaryNeighbours(model.mesh)) nodes_.push_back(n);  // sorted: map keys
     const std::vector<int> face = findTongueSurface(model.mesh).tract;
     const int n = static_cast<int>(face.size());
@@ -223,10 +235,10 @@ void WallContact::add(const Vector& x, const Vector& v, Vector& f, SparseMatrix*
 
 void WallContact::addNodes(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv,
                            Totals* totals) const {
-    for (size_t w = 0; w < model_.walls.size(); ++w)
+    for (size_t w = 0; w < walls_.size(); ++w)
         for (int node : nodes_) {
             Penetration pen;
-            if (!wallPenetration(model_.walls[w].points_m, x.segment<2>(2 * node), pen)) continue;
+            if (!wallPenetration(*walls_[w].points, walls_[w].vertex_normals, x.segment<2>(2 * node), pen)) continue;
             const PointForce pf = pointForce(law_, pen, v.segment<2>(2 * node));
             f.segment<2>(2 * node) += pf.f;
             if (dfdx) {
@@ -251,23 +263,26 @@ void WallContact::addCurve(const Vector& x, const Vector& v, Vector& f, SparseMa
         const auto P = edgePoints<double>(e.nodes, [&](int node) { return Eigen::Vector2d(x.segment<2>(2 * node)); });
         for (int k = 1; k < kCurvePointsPerEdge; ++k) {
             const Eigen::Vector2d p = catmullRomPoint(P, k, kCurvePointsPerEdge);
-            for (size_t w = 0; w < model_.walls.size(); ++w) {
+            std::optional<CurvePoint> c;  // its derivatives, once, for the first wall it touches
+            Eigen::Matrix<double, 8, 1> ve = Eigen::Matrix<double, 8, 1>::Zero();
+            for (size_t w = 0; w < walls_.size(); ++w) {
                 Penetration pen;
-                if (!wallPenetration(model_.walls[w].points_m, p, pen)) continue;
-                const CurvePoint c = differentiate(e.nodes, x, k);
-                Eigen::Matrix<double, 8, 1> ve = Eigen::Matrix<double, 8, 1>::Zero();
-                for (int a = 0; a < 8; ++a)
-                    if (e.nodes[a / 2] >= 0) ve[a] = v[2 * e.nodes[a / 2] + a % 2];
-                const PointForce pf = pointForce(law_, pen, c.J * ve);
-                const Eigen::Matrix<double, 8, 1> fe = c.J.transpose() * pf.f;
+                if (!wallPenetration(*walls_[w].points, walls_[w].vertex_normals, p, pen)) continue;
+                if (!c) {
+                    c = differentiate(e.nodes, x, k);
+                    for (int a = 0; a < 8; ++a)
+                        if (e.nodes[a / 2] >= 0) ve[a] = v[2 * e.nodes[a / 2] + a % 2];
+                }
+                const PointForce pf = pointForce(law_, pen, c->J * ve);
+                const Eigen::Matrix<double, 8, 1> fe = c->J.transpose() * pf.f;
                 for (int a = 0; a < 8; ++a)
                     if (e.nodes[a / 2] >= 0) f[2 * e.nodes[a / 2] + a % 2] += fe[a];
                 if (dfdx) {
                     Eigen::Matrix<double, 2, 8> du_dx;  // ∂(J·v_e)/∂x_e
-                    for (int r = 0; r < 2; ++r) du_dx.row(r) = (c.H[r] * ve).transpose();
+                    for (int r = 0; r < 2; ++r) du_dx.row(r) = (c->H[r] * ve).transpose();
                     const Eigen::Matrix<double, 8, 8> Kx =
-                        c.J.transpose() * (pf.dfdp * c.J + pf.dfdu * du_dx) + pf.f[0] * c.H[0] + pf.f[1] * c.H[1];
-                    const Eigen::Matrix<double, 8, 8> Kv = c.J.transpose() * pf.dfdu * c.J;
+                        c->J.transpose() * (pf.dfdp * c->J + pf.dfdu * du_dx) + pf.f[0] * c->H[0] + pf.f[1] * c->H[1];
+                    const Eigen::Matrix<double, 8, 8> Kv = c->J.transpose() * pf.dfdu * c->J;
                     double* val = dfdx->valuePtr();
                     double* vval = dfdv->valuePtr();
                     for (int a = 0; a < 8; ++a)

@@ -8,7 +8,8 @@
 
 namespace glossa::synth {
 
-// " --muscles A,B,…", " --max-evaluations N", " --tolerance MM", each only when not the default.
+// " --muscles A,B,…", " --max-evaluations N", " --tolerance MM", " --contact curve", each only
+// when not the default.
 inline std::string fitOptionText(const std::vector<std::string>& muscles,
                                  const std::vector<std::string>& default_muscles, int max_evaluations,
                                  int default_max_evaluations, double tolerance_m, bool contact_on_curve) {

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "ShippedModel.h"
-#include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/TongueSurface.h"
 #include "glossa/biomech/WallContact.h"
 

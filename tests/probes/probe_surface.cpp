@@ -28,8 +28,9 @@ using namespace glossa;
 
 namespace {
 
-// Signed distance of p behind a wall polyline whose tract side is on the left of its direction
-// (as biomech's contact reads it): the nearest segment's outward normal decides the sign.
+// Signed distance of p behind a wall polyline whose tract side is on the left of its direction:
+// along the nearest segment's normal (contact measures along the wall's interpolated normal
+// field, WallContact.cpp; the two differ by µm at these depths).
 double depthBehind(const std::vector<Eigen::Vector2d>& w, const Eigen::Vector2d& p) {
     const biomech::PolylinePoint near = biomech::nearestOnPolyline(w, p);
     const Eigen::Vector2d d = w[near.segment + 1] - w[near.segment];

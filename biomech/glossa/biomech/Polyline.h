@@ -1,6 +1,5 @@
-// The point of a wall polyline nearest a given point: the one search that the stop planner, the
-// probes and the tests share (contact projects along the wall's normal field instead,
-// WallContact.cpp).
+// The point of a wall polyline nearest a given point: the one search that the stop planner and
+// the probes share (contact projects along the wall's normal field instead, WallContact.cpp).
 #pragma once
 #include <algorithm>
 #include <cmath>

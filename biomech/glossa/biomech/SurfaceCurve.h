@@ -2,9 +2,9 @@
 // the surface nodes (Yuksel, Schaefer & Keyser 2011: α = ½, no cusps or self-intersections
 // within an edge). The mesh's surface edges are 5–18 mm chords of a curved tongue: straight
 // chords would widen the tract by up to ≈ 1 mm mid-edge, and the curve bulges by as much beyond
-// them. One curve for everything that touches the surface: the area function reads it
-// (synth::VocalTract) and wall contact acts at its points (TongueForces), so the surface that
-// shapes the sound is the one the palate stops.
+// them. One curve for everything that reads the surface: the area function (synth::VocalTract),
+// the figures, and wall contact with `--contact curve` (WallContact), which then stops the
+// surface that shapes the sound.
 #pragma once
 #include <array>
 #include <cmath>

@@ -41,6 +41,10 @@ public:
     void add(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv, Totals* totals) const;
 
 private:
+    struct WallShape {  // a model wall and its vertex pseudo-normals (fixed: computed once)
+        const std::vector<Eigen::Vector2d>* points;
+        std::vector<Eigen::Vector2d> vertex_normals;
+    };
     struct Edge {
         std::array<int, 4> nodes;  // control nodes, −1 where mirrored (an open end)
         std::vector<int> slots;    // per (a, b) of the 8 control dofs: the pattern slot, −1 if mirrored
@@ -52,6 +56,7 @@ private:
 
     const TongueModel& model_;
     ContactLaw law_;
+    std::vector<WallShape> walls_;
     std::vector<int> nodes_;      // boundary nodes
     std::vector<Edge> edges_;     // of the tract face's curve
     std::vector<int> node_slot_;  // per node: its 2×2 block's slots (xx, xy, yx, yy)
