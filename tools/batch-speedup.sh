@@ -5,7 +5,7 @@
 set -euo pipefail
 G=$(realpath "${1:-build/tools/glossa}")
 n=${2:-$(nproc)}
-EX=$(cd "$(dirname "$0")/../scores/examples" && pwd)
+here=$(cd "$(dirname "$0")" && pwd); EX=${here%/tools*}/scores/examples  # the checkout: the folder holding tools/
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 for d in one many; do
   mkdir -p "$T/$d"; cp "$EX"/*.score "$T/$d/"

@@ -6,7 +6,7 @@
 # a screenshot of the `render --html` viewer taken by its headless-Chromium test.
 #   tools/figures.sh [BUILD_DIR]     (default: build; the glossa target is built if needed)
 set -euo pipefail
-cd "$(dirname "$0")/.."
+here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 B=${1:-build}
 cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$B" --target glossa -j"$(nproc)" >/dev/null

@@ -4,7 +4,7 @@
 #   tools/format.sh --check   change nothing; exit 1 and name each file that is not formatted
 #   tools/format.sh [--check] FILE...   the same for the given files only
 set -euo pipefail
-cd "$(dirname "$0")/.."
+here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 check=0
 if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 if [ $# -gt 0 ]; then

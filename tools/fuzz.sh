@@ -7,7 +7,7 @@
 # tests/fuzz/regressions/TARGET/ once fixed.
 # Usage: tools/fuzz.sh [SECONDS]      tools/fuzz.sh --ci   (30 s each, at most ~4 minutes in all)
 set -euo pipefail
-cd "$(dirname "$0")/.."
+here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 parallel_runs=2
 targets=(score areas csv targets model suite audio jobs formants)
 if [ "${1:-}" = --ci ]; then

@@ -5,7 +5,7 @@
 # are picked up as they are). Then checks the import from / .
 # Usage: tools/install-python.sh [BUILD_DIR]   (default build)
 set -euo pipefail
-cd "$(dirname "$0")/.."
+here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 build=$(cd "${1:-build}" && pwd)
 module_dir="$build/tools/python/module"
 ls "$module_dir"/glossa*.so >/dev/null 2>&1 || { echo "install-python: no module in $module_dir (build the target glossa_python)" >&2; exit 1; }

@@ -20,7 +20,7 @@ python3-matplotlib; the CSV is written without it). Standard library otherwise.
 import argparse, csv, json, math, os, statistics, subprocess, sys, wave
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+ROOT = HERE[: HERE.rindex(os.sep + "tools")]  # the checkout: the folder holding tools/
 
 
 def bark(f):

@@ -5,7 +5,7 @@
 # by hand; run this after a change that moves a number.
 #   tools/results.sh [BUILD_DIR]     (default: build-results; built if needed)
 set -euo pipefail
-cd "$(dirname "$0")/.."
+here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 B=${1:-build-results}
 cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$B" -j"$(nproc)" >/dev/null
