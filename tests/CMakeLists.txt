@@ -40,7 +40,7 @@ gtest_discover_tests(test_scores DISCOVERY_TIMEOUT 60)
 
 add_executable(test_synth synth/test_physiology.cpp synth/test_speech.cpp synth/test_speech_praat.cpp synth/test_vowels_praat.cpp synth/test_rate_praat.cpp synth/test_fit.cpp synth/test_vocal_tract.cpp synth/test_integrator_accuracy.cpp synth/SpeechChecks.cpp)
 target_include_directories(test_synth PRIVATE synth)
-target_link_libraries(test_synth PRIVATE glossa_synth glossa_test_support GTest::gtest_main glossa_warnings)
+target_link_libraries(test_synth PRIVATE glossa_plan glossa_check glossa_test_support GTest::gtest_main glossa_warnings)
 target_compile_definitions(test_synth PRIVATE GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_synth DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -3,7 +3,7 @@ add_executable(glossa glossa.cpp cmd_transfer.cpp cmd_tube.cpp cmd_formants.cpp 
   Progress.cpp cmd_batch.cpp BatchJobs.cpp BatchState.cpp
   cmd_plot.cpp SvgPlot.cpp PngImage.cpp Figure_tract.cpp Figure_model.cpp Figure_signals.cpp Viewer_html.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/ViewerAssets.h)
-target_link_libraries(glossa PRIVATE glossa_synth CLI11::CLI11 PNG::PNG glossa_warnings)
+target_link_libraries(glossa PRIVATE glossa_plan glossa_check CLI11::CLI11 PNG::PNG glossa_warnings)
 # The HTML viewer's page and script (tools/viewer/), compiled into the program.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/ViewerAssets.h
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/viewer -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ViewerAssets.h

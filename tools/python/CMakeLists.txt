@@ -4,6 +4,6 @@ pybind11_add_module(glossa_python MODULE NO_EXTRAS Python_module.cpp Python_acou
   Python_fit.cpp)
 set_target_properties(glossa_python PROPERTIES OUTPUT_NAME glossa CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/module)
-target_link_libraries(glossa_python PRIVATE glossa_synth glossa_warnings)
+target_link_libraries(glossa_python PRIVATE glossa_plan glossa_check glossa_warnings)
 target_link_options(glossa_python PRIVATE -Wl,--exclude-libs,ALL)
 target_compile_definitions(glossa_python PRIVATE GLOSSA_VERSION="${PROJECT_VERSION}")
