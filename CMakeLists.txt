@@ -23,7 +23,7 @@ if(GLOSSA_SANITIZE)
     -fno-sanitize-recover=undefined)
   target_link_options(glossa_warnings INTERFACE -fsanitize=address,undefined)
 endif()
-# libFuzzer targets of the readers (tests/fuzz, tools/fuzz.sh): clang++ only, a build of its own.
+# libFuzzer targets of the readers (tests/fuzz, tools/scripts/fuzz.sh): clang++ only, a build of its own.
 option(GLOSSA_FUZZ "Build the libFuzzer targets (clang++)" OFF)
 if(GLOSSA_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -59,7 +59,7 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)
-find_package(PNG REQUIRED)  # the figures' embedded images (tools/PngImage)
+find_package(PNG REQUIRED)  # the figures' embedded images (tools/figures/PngImage)
 # The tongue's integrator (IDA), static solver (KINSOL) and their sparse LU (SuiteSparse KLU through
 # SUNDIALS' sunlinsol_klu): Debian ships SUNDIALSConfig.cmake; KLU has cmake/FindKLU.cmake.
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -28,7 +28,7 @@ VocalTract::VocalTract(const biomech::TongueModel& model) {
     for (auto it = a.laryngopharynx_m.rbegin(); it != a.laryngopharynx_m.rend(); ++it) below_tongue_.push_back(pt(*it));
     beyond_tip_ = {pt(a.lower_incisor_tip_m)};
     // The posterior wall from the glottis up: the contact wall may reach below the glottis
-    // (tools/make_tongue_model.py places the glottis above the GIPSA wall's lower end).
+    // (biomech/data/make_tongue_model.py places the glottis above the GIPSA wall's lower end).
     outer_ = {pt(a.glottis_rear_m)};
     auto it = a.upper_wall_m.rbegin();
     while (it != a.upper_wall_m.rend() && it->y() <= a.glottis_rear_m.y()) ++it;

@@ -46,7 +46,7 @@ gtest_discover_tests(test_synth DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The shipped tongue model is exactly what the conversion program makes from the reference data.
 add_test(NAME tongue_model_is_reproducible
-         COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/tools/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")
+         COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/biomech/data/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")
 set_tests_properties(tongue_model_is_reproducible PROPERTIES ENVIRONMENT "TMPDIR=/tmp")
 
 # glossa's own acoustic regression suite, run by `glossa check`.

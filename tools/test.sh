@@ -1,22 +1,22 @@
 #!/usr/bin/env bash
-# Installs what is missing, checks the C++ formatting (tools/format.sh --check), builds glossa
-# with its tests and the Python module (made importable: tools/install-python.sh) and runs them
+# Installs what is missing, checks the C++ formatting (tools/scripts/format.sh --check), builds glossa
+# with its tests and the Python module (made importable: tools/scripts/install-python.sh) and runs them
 # all (ctest), then
 #   - the same Release build and tests with clang++ (both compilers build with -Werror);
 #   - the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (clang++), in the
 #     same build as the libFuzzer targets;
-#   - every reader under libFuzzer for 30 s each (tools/fuzz.sh --ci).
+#   - every reader under libFuzzer for 30 s each (tools/scripts/fuzz.sh --ci).
 # GLOSSA_SKIP_CLANG=1 / GLOSSA_SKIP_SANITIZERS=1 / GLOSSA_SKIP_FUZZ=1 leave a pass out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/install-deps.sh
-# Every C++ file as clang-format writes it (.clang-format; tools/format.sh rewrites them).
-bash tools/format.sh --check
+bash tools/scripts/install-deps.sh
+# Every C++ file as clang-format writes it (.clang-format; tools/scripts/format.sh rewrites them).
+bash tools/scripts/format.sh --check
 jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGLOSSA_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
 # The Python module importable by /usr/bin/python3 from anywhere (a .pth naming build/).
-bash tools/install-python.sh build
+bash tools/scripts/install-python.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
 # The long simulations (muscles, the integrator against a tight run, fits, Praat comparisons of
 # renders, the regression suite) are compiler-independent physics already checked above; the
@@ -40,7 +40,7 @@ if [ "${GLOSSA_SKIP_SANITIZERS:-0}" != 1 ]; then
   # batch and cluster tests (40 renders; their job reader is fuzzed under ASan below).
   (cd build-asan && GLOSSA_CLI_QUICK=1 ctest --output-on-failure -j"$jobs" -E "$long|^batch$|cluster_recipes")
 fi
-# Every reader under libFuzzer, 30 s each, two at a time (tools/fuzz.sh; longer runs: docs/robustness.md).
+# Every reader under libFuzzer, 30 s each, two at a time (tools/scripts/fuzz.sh; longer runs: docs/robustness.md).
 if [ "${GLOSSA_SKIP_FUZZ:-0}" != 1 ]; then
-  GLOSSA_FUZZ_BUILD=build-asan bash tools/fuzz.sh --ci
+  GLOSSA_FUZZ_BUILD=build-asan bash tools/scripts/fuzz.sh --ci
 fi

@@ -1,6 +1,6 @@
 // InputError: a problem in a user's input file, located as FILE:LINE.
 // Every reader in glossa throws this; the `glossa` program prints what() as one line on stderr
-// and exits with status 2 (see ExitCode in tools/Commands.h).
+// and exits with status 2 (see ExitCode in tools/program/Commands.h).
 #pragma once
 #include <stdexcept>
 #include <string>

@@ -156,7 +156,7 @@ class AgainstPraat : public ::testing::Test {
 protected:
     void SetUp() override {
         if (!praatAvailable() || run("command -v espeak-ng") != 0)
-            FAIL() << "praat or espeak-ng missing (tools/install-deps.sh installs them)";
+            FAIL() << "praat or espeak-ng missing (tools/scripts/install-deps.sh installs them)";
     }
 };
 

@@ -35,7 +35,7 @@ void expectPraatAgrees(const std::string& name, const AreaFunction& af) {
 class PraatAgreement : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!praatAvailable()) FAIL() << "praat is not installed (tools/install-deps.sh installs it)";
+        if (!praatAvailable()) FAIL() << "praat is not installed (tools/scripts/install-deps.sh installs it)";
     }
 };
 

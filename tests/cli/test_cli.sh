@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command-line contracts of `glossa`: --help everywhere, output formats, and bad input → one
 # line `FILE:LINE: problem` on stderr, exit status 2, no output file. Checks use sox and Praat
-# (tools/install-deps.sh installs them); without them the test fails rather than skip checks.
+# (tools/scripts/install-deps.sh installs them); without them the test fails rather than skip checks.
 # Usage: test_cli.sh PATH/TO/glossa      Prints 'N passed, N failed'; exit 1 on any failure.
 set -u
 G=${1:?usage: test_cli.sh GLOSSA}
@@ -10,7 +10,7 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
 for tool in sox soxi praat; do
-  command -v $tool >/dev/null || { echo "FAIL: $tool is not installed (bash tools/install-deps.sh)"; exit 1; }
+  command -v $tool >/dev/null || { echo "FAIL: $tool is not installed (bash tools/scripts/install-deps.sh)"; exit 1; }
 done
 # The bad-input contract: exit status 2 and one line on stderr ($T/err) starting `FILE:LINE: `.
 input_error() {  # rc file line

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The cluster recipes: tools/parallel-batch.sh (GNU Parallel, here on this machine only: an ssh
-# login file holding ':') and tools/slurm-batch.sh run by hand with the array variables Slurm
+# The cluster recipes: tools/scripts/parallel-batch.sh (GNU Parallel, here on this machine only: an ssh
+# login file holding ':') and tools/scripts/slurm-batch.sh run by hand with the array variables Slurm
 # would set. Both must run every job exactly once, with the bytes of a plain `glossa batch`.
 # Usage: test_cluster.sh PATH/TO/glossa      Prints 'N passed, N failed'; exit 1 on any failure.
 set -u
 G=${1:?usage: test_cluster.sh GLOSSA}
-TOOLS=$(cd "$(dirname "$0")/../../tools" && pwd)
+TOOLS=$(cd "$(dirname "$0")/../../tools/scripts" && pwd)
 EX=$(cd "$(dirname "$0")/../../acoustics/examples" && pwd)
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 pass=0; fail=0

@@ -13,7 +13,7 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); }
 bad() { fail=$((fail+1)); echo "FAIL: $*"; }
 for tool in xmllint rsvg-convert chromium node; do
-  command -v $tool >/dev/null || { echo "FAIL: $tool is not installed (bash tools/install-deps.sh)"; exit 1; }
+  command -v $tool >/dev/null || { echo "FAIL: $tool is not installed (bash tools/scripts/install-deps.sh)"; exit 1; }
 done
 valid() {  # SVG file: well-formed, an <svg> root, converts to PNG
   xmllint --noout "$1" 2>"$T/xml.err" || { bad "$1: not well-formed XML: $(head -2 "$T/xml.err")"; return; }

@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader (GLOSSA_FUZZ=ON, clang++ only; tools/fuzz.sh runs them).
+# libFuzzer targets, one per reader (GLOSSA_FUZZ=ON, clang++ only; tools/scripts/fuzz.sh runs them).
 # Every glossa library in this build is instrumented (fuzzer-no-link, ASan, UBSan, see the top
 # CMakeLists); the targets link libFuzzer's main.
 set(GLOSSA_FUZZ_TARGETS score areas csv targets model suite audio jobs formants)
@@ -15,7 +15,7 @@ target_link_libraries(fuzz_model PRIVATE glossa_biomech)
 target_link_libraries(fuzz_suite PRIVATE glossa_check)
 target_link_libraries(fuzz_audio PRIVATE glossa_acoustics)
 target_link_libraries(fuzz_formants PRIVATE glossa_acoustics)
-target_sources(fuzz_jobs PRIVATE ${PROJECT_SOURCE_DIR}/tools/BatchJobs.cpp)
-target_include_directories(fuzz_jobs PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+target_sources(fuzz_jobs PRIVATE ${PROJECT_SOURCE_DIR}/tools/jobs/BatchJobs.cpp)
+target_include_directories(fuzz_jobs PRIVATE ${PROJECT_SOURCE_DIR}/tools/jobs)
 target_link_libraries(fuzz_jobs PRIVATE glossa_core nlohmann_json::nlohmann_json)
 

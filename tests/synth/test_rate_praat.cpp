@@ -4,7 +4,7 @@
 // towards the schwa (500/1500 Hz) in the F1–F2 plane; /i/'s F1 rises and its F2 falls (towards
 // /e/); the fast vowels are still voiced (periodicity ≥ 0.45, Praat's voicing threshold). The
 // exact formants of the area functions must move the same way. Fails without praat.
-// tools/rate_study.py runs the same experiment over more rates and draws the contours.
+// tools/experiments/rate_study.py runs the same experiment over more rates and draws the contours.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,7 +43,7 @@ double distanceToSchwa(const std::array<double, 3>& f) { return std::hypot(f[0] 
 }  // namespace
 
 TEST(RateStudyPraat, FastSpeechReducesTheVowelsWithTheSameTargets) {
-    if (!praatAvailable()) FAIL() << "praat is not installed (tools/install-deps.sh installs it)";
+    if (!praatAvailable()) FAIL() << "praat is not installed (tools/scripts/install-deps.sh installs it)";
     const VowelAtRate a1 = measure("kak", 1), a3 = measure("kak", kFastRate);
     const VowelAtRate i1 = measure("kik", 1), i3 = measure("kik", kFastRate);
     RecordProperty("a_F1_praat", std::to_string(a1.praat[0]) + " -> " + std::to_string(a3.praat[0]));

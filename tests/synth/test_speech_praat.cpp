@@ -1,6 +1,6 @@
 // The acoustic checks of the /kVk/ renders as Praat sees the WAV (ceiling 5000 Hz, medians over the
 // vowel's middle half): the vowel regions, and the agreement of the exact per-frame formants
-// (`glossa render --formants`) with Praat within 5 % or 25 Hz. Fails without praat (tools/install-deps.sh installs it).
+// (`glossa render --formants`) with Praat within 5 % or 25 Hz. Fails without praat (tools/scripts/install-deps.sh installs it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,7 +20,7 @@ class KvkPraat : public ::testing::TestWithParam<const char*> {};
 }  // namespace
 
 TEST_P(KvkPraat, VowelQualityAndExactFormantsAgreeWithPraat) {
-    if (!praatAvailable()) FAIL() << "praat is not installed (tools/install-deps.sh installs it)";
+    if (!praatAvailable()) FAIL() << "praat is not installed (tools/scripts/install-deps.sh installs it)";
     const std::string name = GetParam();
     const RenderedExample r = renderExample(scores::readScore(exampleScore(name)), true);
     const std::string wav = tempPath(name + ".wav");

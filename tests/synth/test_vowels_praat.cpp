@@ -55,7 +55,7 @@ const std::vector<std::string> kVowels{"i", "e", "E", "a", "O", "o", "u", "y", "
 }  // namespace
 
 TEST(FrenchVowels, SustainedVowelsMatchTheFrenchTargetsAndTheVowelSpace) {
-    if (!praatAvailable()) FAIL() << "praat is not installed (tools/install-deps.sh installs it)";
+    if (!praatAvailable()) FAIL() << "praat is not installed (tools/scripts/install-deps.sh installs it)";
     const auto targets = frenchTargets();
     ASSERT_EQ(targets.size(), kVowels.size()) << "formants.md's French table not found";
     std::map<std::string, Formants> P;

@@ -1,5 +1,5 @@
 # The Python module `glossa`: a thin pybind11 layer over the libraries (docs/architecture.md).
-# Built into this folder alone, which tools/install-python.sh names in a .pth file.
+# Built into this folder alone, which tools/scripts/install-python.sh names in a .pth file.
 pybind11_add_module(glossa_python MODULE NO_EXTRAS Python_module.cpp Python_acoustics.cpp Python_sound.cpp Python_render.cpp Python_model.cpp
   Python_fit.cpp)
 set_target_properties(glossa_python PROPERTIES OUTPUT_NAME glossa CXX_VISIBILITY_PRESET hidden

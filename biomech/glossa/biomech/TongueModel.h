@@ -1,6 +1,6 @@
 // TongueModel: the 2D tongue as glossa simulates it — mesh, tissue, muscles (macrofibres and
 // element regions), boundary conditions and contact walls — and the speaker's anatomy around it
-// (SpeakerAnatomy), read from the model file that tools/make_tongue_model.py builds from the
+// (SpeakerAnatomy), read from the model file that biomech/data/make_tongue_model.py builds from the
 // GIPSA-lab data (docs/tongue-model.md).
 #pragma once
 #include <map>
