@@ -282,7 +282,7 @@ def main():
     palate_end, velum_end = velum_landmarks(palate)
     model = {
         "format": "glossa-tongue-2d", "version": 1,
-        "source": "GIPSA-lab 3D tongue (Buchaillard, Perrier & Payan 2009), mid-sagittal plane; tools/make_tongue_model.py",
+        "source": "GIPSA-lab 3D tongue (Buchaillard, Perrier & Payan 2009), mid-sagittal plane; biomech/data/make_tongue_model.py",
         "frame": "metres; x = 0.13 - x_GIPSA (towards the lips), y = z_GIPSA (up)",
         "nodes": [list(p) for p in pts],
         "elements": quads,
@@ -292,14 +292,14 @@ def main():
         "walls": [
             {"name": "incisor_palate_velum_pharynx", "source": "upper incisor tip: Maeda registered; the rest: GIPSA palate.obj at y = 0",
              "points": [list(incisor)] + palate},
-            {"name": "lower_incisor_floor", "source": "assumed from published occlusion (see tools/make_tongue_model.py)",
+            {"name": "lower_incisor_floor", "source": "assumed from published occlusion (see biomech/data/make_tongue_model.py)",
              "points": lower_incisor_and_floor(incisor)},
         ],
         "landmarks": {"upper_incisor_tip": list(incisor), "glottis": glottis,
                       "hard_palate_end": palate_end, "velum_end": velum_end},
         "outlines": [
             {"name": "anterior_laryngopharynx", "source": "Maeda inner contour below the GIPSA tongue, down to the glottis "
-                                                          "(10 mm above Maeda's larynx, see tools/make_tongue_model.py)",
+                                                          "(10 mm above Maeda's larynx, see biomech/data/make_tongue_model.py)",
              "points": [list(p) for p in anterior]},
             {"name": "larynx", "source": "the glottis: front on the anterior laryngopharynx, rear on the pharynx wall, "
                                          "10 mm above Maeda's larynx points", "points": [list(front), list(rear)]},

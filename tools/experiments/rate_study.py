@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rate_study.py — the seed paper's speaking-rate experiment (Perrier et al. 2003, §3.2).
 
-    tools/rate_study.py [--glossa build/tools/glossa] [--rates 1,1.5,2,3] [--out out/rate_study]
+    tools/experiments/rate_study.py [--glossa build/tools/glossa] [--rates 1,1.5,2,3] [--out out/rate_study]
                         [--praat ../shared/tools/praat/measure.sh] [--targets TABLE] [--contact nodes|curve]
 
 Renders /kak/ and /kik/ (scores/examples) at each rate with the same targets (`glossa render

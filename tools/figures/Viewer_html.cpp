@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ViewerAssets.h"  // kViewerHtml, kViewerJs: tools/viewer/, embedded by CMake
+#include "ViewerAssets.h"  // kViewerHtml, kViewerJs: tools/figures/viewer/, embedded by CMake
 
 namespace glossa::tools {
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Measures `glossa batch` over 40 renders (the example scores at ten rates) with --jobs 1 and
 # --jobs N (default: the number of cores), checks the files are identical, prints the times
-# and the speed-up. Usage: tools/batch-speedup.sh [PATH/TO/glossa] [N]
+# and the speed-up. Usage: tools/scripts/batch-speedup.sh [PATH/TO/glossa] [N]
 set -euo pipefail
 G=$(realpath "${1:-build/tools/glossa}")
 n=${2:-$(nproc)}

@@ -4,7 +4,7 @@
 # trajectories), `plot --wav` (spectrogram, formants, segments), `plot --areas`, `plot --motion`,
 # `plot --compare` (rate 1 against rate 2), `model --svg` — converted to PNG by rsvg-convert, and
 # a screenshot of the `render --html` viewer taken by its headless-Chromium test.
-#   tools/figures.sh [BUILD_DIR]     (default: build; the glossa target is built if needed)
+#   tools/scripts/figures.sh [BUILD_DIR]     (default: build; the glossa target is built if needed)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 B=${1:-build}

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Formats glossa's C++ sources with clang-format (style: .clang-format at the top).
-#   tools/format.sh           rewrite every C++ file in place
-#   tools/format.sh --check   change nothing; exit 1 and name each file that is not formatted
-#   tools/format.sh [--check] FILE...   the same for the given files only
+#   tools/scripts/format.sh           rewrite every C++ file in place
+#   tools/scripts/format.sh --check   change nothing; exit 1 and name each file that is not formatted
+#   tools/scripts/format.sh [--check] FILE...   the same for the given files only
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 check=0

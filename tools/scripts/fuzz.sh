@@ -5,7 +5,7 @@
 # A finding (crash, sanitizer report, an exception other than InputError, a timeout, a huge
 # allocation) is left in BUILD/artifacts/TARGET/ and makes the script exit 1; copy it to
 # tests/fuzz/regressions/TARGET/ once fixed.
-# Usage: tools/fuzz.sh [SECONDS]      tools/fuzz.sh --ci   (30 s each, at most ~4 minutes in all)
+# Usage: tools/scripts/fuzz.sh [SECONDS]      tools/scripts/fuzz.sh --ci   (30 s each, at most ~4 minutes in all)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 parallel_runs=2

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs what glossa needs on Debian 12, only the packages that are missing.
-# Build: compilers (g++ and clang++; clang-format for tools/format.sh), CMake, Eigen, SuiteSparse,
+# Build: compilers (g++ and clang++; clang-format for tools/scripts/format.sh), CMake, Eigen, SuiteSparse,
 #        SUNDIALS, libsndfile, CLI11, toml++, NLopt, GoogleTest, Google Benchmark; pybind11 with
 #        python3-dev and numpy (the Python module, tools/python).
 # Checking: Praat (reference formant tracker), sox, espeak-ng, Debian's python3 with numpy/matplotlib
-#        (figures and helper scripts); clang with libFuzzer (tools/fuzz.sh), GNU Parallel (the
+#        (figures and helper scripts); clang with libFuzzer (tools/scripts/fuzz.sh), GNU Parallel (the
 #        cluster recipe's test); for the figures: librsvg2-bin (rsvg-convert: SVG → PNG),
 #        libxml2-utils (xmllint: the tests' XML check), chromium and nodejs (the HTML viewer's
 #        headless-browser test, tests/viewer/test_viewer.mjs, needs no npm package).

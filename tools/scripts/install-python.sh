@@ -3,7 +3,7 @@
 # without pip: a glossa.pth in its site-packages folder (/usr/local/lib/python3.X/dist-packages)
 # names BUILD/tools/python/module, so `import glossa` loads the module that build made (rebuilds
 # are picked up as they are). Then checks the import from / .
-# Usage: tools/install-python.sh [BUILD_DIR]   (default build)
+# Usage: tools/scripts/install-python.sh [BUILD_DIR]   (default build)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd); cd "${here%/tools*}"  # the checkout: the folder holding tools/
 build=$(cd "${1:-build}" && pwd)

@@ -4,7 +4,7 @@
 # (`parallel --slf`; a line `:` is this machine, `4/user@host` a host taking 4 shards at once).
 # Each shard runs its jobs on all the cores of its machine (glossa batch --jobs). The job
 # file, its outputs and glossa must be at the same path on every machine (a shared file system).
-#   tools/parallel-batch.sh sweep.jsonl 8 hosts.txt
+#   tools/scripts/parallel-batch.sh sweep.jsonl 8 hosts.txt
 # GLOSSA: the glossa program (default: glossa on PATH). Other arguments go to glossa batch.
 set -euo pipefail
 jobs_file=${1:?usage: parallel-batch.sh JOBS.jsonl SHARDS SSHLOGINFILE [glossa batch options]}

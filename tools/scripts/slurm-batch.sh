@@ -3,13 +3,13 @@
 # so the N tasks together run every job exactly once; --resume makes a resubmitted array
 # (after a node failure, a time limit) skip what is complete. The job file and its outputs
 # must be on a file system every node sees.
-#   sbatch --array=1-8 --cpus-per-task=4 tools/slurm-batch.sh sweep.jsonl
+#   sbatch --array=1-8 --cpus-per-task=4 tools/scripts/slurm-batch.sh sweep.jsonl
 # GLOSSA: the glossa program (default: glossa on PATH). Other arguments go to glossa batch.
 #SBATCH --job-name=glossa-batch
 #SBATCH --cpus-per-task=2
 #SBATCH --output=glossa-batch-%A_%a.log
 set -euo pipefail
-jobs_file=${1:?usage: sbatch --array=1-N tools/slurm-batch.sh JOBS.jsonl [glossa batch options]}
+jobs_file=${1:?usage: sbatch --array=1-N tools/scripts/slurm-batch.sh JOBS.jsonl [glossa batch options]}
 shift
 : "${SLURM_ARRAY_TASK_ID:?not in a Slurm job array (sbatch --array=1-N)}"
 : "${SLURM_ARRAY_TASK_COUNT:?not in a Slurm job array (sbatch --array=1-N)}"
