@@ -12,10 +12,7 @@ namespace glossa::biomech {
 namespace {}  // namespace
 
 TongueForces::TongueForces(const TongueModel& model, const ForceSettings& settings)
-    : model_(model),
-      s_(settings),
-      contact_(model, {settings.contact_stiffness_n_m, settings.contact_onset_m, settings.contact_damping_n_s_m,
-                       settings.contact_on_curve}) {
+    : model_(model), s_(settings), contact_(model, settings.contact) {
     const auto& x0 = model.mesh.nodes_m;
     Vector rest(2 * x0.size());
     for (size_t n = 0; n < x0.size(); ++n) rest.segment<2>(2 * n) = x0[n];

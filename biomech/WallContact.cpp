@@ -203,7 +203,7 @@ void WallContact::patternEntries(std::vector<Eigen::Triplet<double>>& entries) c
     for (int n = 0; n < model_.mesh.nodeCount(); ++n)
         for (int i = 0; i < 2; ++i)
             for (int j = 0; j < 2; ++j) entries.emplace_back(2 * n + i, 2 * n + j, 0.0);
-    if (!law_.on_curve) return;
+    if (law_.surface != ContactSurface::curve) return;
     for (const Edge& e : edges_)
         for (int a = 0; a < 8; ++a)
             for (int b = 0; b < 8; ++b)
@@ -218,7 +218,7 @@ void WallContact::bindPattern(const SparseMatrix& pattern) {
             for (int j = 0; j < 2; ++j) node_slot_.push_back(sparseSlot(pattern, 2 * n + i, 2 * n + j));
     for (Edge& e : edges_) {
         e.slots.assign(64, -1);
-        if (!law_.on_curve) continue;
+        if (law_.surface != ContactSurface::curve) continue;
         for (int a = 0; a < 8; ++a)
             for (int b = 0; b < 8; ++b)
                 if (e.nodes[a / 2] >= 0 && e.nodes[b / 2] >= 0)
@@ -230,7 +230,7 @@ void WallContact::add(const Vector& x, const Vector& v, Vector& f, SparseMatrix*
                       Totals* totals) const {
     if (totals) *totals = Totals{0, 0, std::vector<double>(model_.walls.size(), 0.0)};
     addNodes(x, v, f, dfdx, dfdv, totals);
-    if (law_.on_curve) addCurve(x, v, f, dfdx, dfdv, totals);
+    if (law_.surface == ContactSurface::curve) addCurve(x, v, f, dfdx, dfdv, totals);
 }
 
 void WallContact::addNodes(const Vector& x, const Vector& v, Vector& f, SparseMatrix* dfdx, SparseMatrix* dfdv,

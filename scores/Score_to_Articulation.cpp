@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "glossa/PiecewiseLinear.h"
@@ -88,7 +89,11 @@ std::vector<GlottalPoint> glottalPlan(const std::vector<Segment>& segs, const Ta
 }  // namespace
 
 void ArticulationSettings::validate() const {
-    if (!(rate > 0 && rate <= 10)) throw std::invalid_argument("the rate must be in (0, 10]");
+    if (!(rate >= kMinRate && rate <= kMaxRate)) {
+        char text[64];
+        std::snprintf(text, sizeof text, "the rate must be within %g..%g", kMinRate, kMaxRate);
+        throw std::invalid_argument(text);
+    }
     if (!(default_f0_start_hz > 20 && default_f0_end_hz > 20))
         throw std::invalid_argument("default F0 must exceed 20 Hz");
 }

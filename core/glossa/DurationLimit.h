@@ -10,7 +10,8 @@ namespace glossa {
 constexpr double kDefaultMaxDuration_s = 600;
 
 // Throws InputError(file, line, …) unless 0 ≤ duration_s ≤ max_s; `what` names the quantity
-// ("the score, after --rate").
-void requireDuration(const std::string& file, int line, double duration_s, double max_s, const std::string& what);
+// ("the score, after the rate,"), `limit` the setting that sets max_s, if any ("--max-duration").
+void requireDuration(const std::string& file, int line, double duration_s, double max_s, const std::string& what,
+                     const std::string& limit = "");
 
 }  // namespace glossa

@@ -77,8 +77,12 @@ CheckCase readCase(const toml::table& t, const std::string& file) {
             c.score = p.string();
         } else if (k == "rate") {
             const auto v = node.value<double>();
-            if (!v || !(*v >= 0.1 && *v <= 10))
-                throw InputError(file, lineOf(node), "rate must be a number in [0.1, 10]");
+            using Rate = scores::ArticulationSettings;
+            if (!v || !(*v >= Rate::kMinRate && *v <= Rate::kMaxRate)) {
+                char text[64];
+                std::snprintf(text, sizeof text, "rate must be a number in [%g, %g]", Rate::kMinRate, Rate::kMaxRate);
+                throw InputError(file, lineOf(node), text);
+            }
             c.rate = *v;
         } else if (k == "expect") {
             const toml::array* a = node.as_array();
@@ -159,10 +163,10 @@ CheckSuite parseCheckSuite(const std::string& text, const std::string& path) {
 
 std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
                                       const scores::TargetTable& targets, const biomech::TongueModel& model,
-                                      double tolerance_m) {
+                                      const biomech::SimulationSettings& simulation) {
     const auto t_start = std::chrono::steady_clock::now();
     SpeechSettings s;
-    s.simulation.tolerance_m = tolerance_m;
+    s.simulation = simulation;
     s.articulation.rate = c.rate;
     s.formants = std::any_of(c.expect.begin(), c.expect.end(),
                              [](const Expectation& e) { return e.source == "area" && !e.formants.empty(); });
@@ -215,14 +219,14 @@ std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& s
 }
 
 std::vector<scores::Score> readCheckScores(const CheckSuite& suite, const scores::TargetTable& targets,
-                                           double max_duration_s) {
+                                           double max_duration_s, const std::string& limit) {
     std::vector<scores::Score> out;
     for (const auto& c : suite.cases) {
         out.push_back(scores::readScore(c.score));
         scores::requireTargets(out.back(), targets);
         const scores::Score& sc = out.back();
         requireDuration(sc.file, sc.segments.back().line, sc.duration_s() / c.rate, max_duration_s,
-                        "the score, after the rate,");
+                        "the score, after the rate,", limit);
     }
     return out;
 }

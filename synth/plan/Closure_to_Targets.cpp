@@ -84,10 +84,8 @@ ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueM
         const auto it = start.lambda_offset_m.find(m);
         p.push_back(std::clamp(it == start.lambda_offset_m.end() ? 0.0 : it->second, s.lambda_min_m, s.lambda_max_m));
     }
-    biomech::SimulationSettings ss;
+    biomech::SimulationSettings ss = s.simulation;
     ss.frame_s = s.hold_s;  // only the held posture is needed
-    ss.tolerance_m = s.tolerance_m;
-    ss.forces.contact_on_curve = s.contact_on_curve;
     biomech::TongueSimulation sim(model, ss);
     const VocalTract tract(model);
     // The penalised cost is what BOBYQA minimises; the fit returns the least effort among the
@@ -137,8 +135,8 @@ std::string closureFitCommand(const std::string& stop, const ClosureFitSettings&
     const ClosureFitSettings d;
     std::string command = "glossa fit " + stop + " --closure";
     if (!start.empty()) command += " --start " + start;
-    return command +
-           fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m, s.contact_on_curve);
+    return command + fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.simulation.tolerance_m,
+                                   s.simulation.forces.contact.surface == biomech::ContactSurface::curve);
 }
 
 std::string closureFitEntry(const std::string& stop, const ClosureFit& r, const scores::PhonemeTarget& stop_start,

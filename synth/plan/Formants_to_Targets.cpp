@@ -74,10 +74,8 @@ private:
     biomech::TongueSimulation sim_;
 
     static biomech::SimulationSettings settings(const VowelFitSettings& s) {
-        biomech::SimulationSettings ss;
+        biomech::SimulationSettings ss = s.simulation;
         ss.frame_s = s.hold_s;  // only the final posture is needed
-        ss.tolerance_m = s.tolerance_m;
-        ss.forces.contact_on_curve = s.contact_on_curve;
         return ss;
     }
 };
@@ -175,8 +173,8 @@ std::string vowelFitCommand(const std::string& vowel, const std::array<double, 3
                   t[2], s.effort_weight);
     std::string command = buf;
     if (!start.empty()) command += " --start " + start;
-    command +=
-        fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.tolerance_m, s.contact_on_curve);
+    command += fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.simulation.tolerance_m,
+                             s.simulation.forces.contact.surface == biomech::ContactSurface::curve);
     if (!s.fit_lips) command += " --no-lips";
     return command;
 }

@@ -83,7 +83,7 @@ TEST(TongueForces, JacobianMatchesFiniteDifferences) {
 // where such points do touch: the first and second derivatives of the curve in its nodes.
 TEST(TongueForces, CurveContactJacobianMatchesFiniteDifferences) {
     ForceSettings curve;
-    curve.contact_on_curve = true;
+    curve.contact.surface = ContactSurface::curve;
     double with_curve = 0, nodes_only = 0;
     expectJacobianMatchesFiniteDifferences(curve, with_curve);
     expectJacobianMatchesFiniteDifferences(ForceSettings{}, nodes_only);

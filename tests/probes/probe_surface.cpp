@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
         if (a == "--contact" && k + 1 < argc)
-            settings.simulation.forces.contact_on_curve = std::string(argv[++k]) == "curve";
+            settings.simulation.forces.contact.surface =
+                std::string(argv[++k]) == "curve" ? biomech::ContactSurface::curve : biomech::ContactSurface::nodes;
         else if (a == "--targets" && k + 1 < argc)
             table = argv[++k];
         else

@@ -104,7 +104,7 @@ TEST(VelarClosure, PlannedKClosesTheTractOnTheVelum) {
     const Held rest = hold(model(), {});
     EXPECT_FALSE(synth::velarClosure(model(), tract, rest.frame).occluded) << "without the /k/ targets";
     biomech::SimulationSettings soft;
-    soft.forces.contact_stiffness_n_m /= 100;
+    soft.forces.contact.stiffness_n_m /= 100;
     EXPECT_GT(hold(model(), table().at("k").lambda_offset_m, soft).frame.penetration_m, 0.0005)
         << "a contact 100 times softer must let the tongue sink in";
 }

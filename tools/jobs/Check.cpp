@@ -47,14 +47,16 @@ Runner addCheckCommand(CLI::App& app) {
         const scores::TargetTable targets = scores::readTargetTable(opt->targets);
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
         const std::vector<scores::Score> scores_of_cases =
-            synth::readCheckScores(suite, targets, kDefaultMaxDuration_s);
+            synth::readCheckScores(suite, targets, kDefaultMaxDuration_s, "--max-duration");
+        biomech::SimulationSettings simulation;
+        simulation.tolerance_m = 1e-3 * opt->tolerance_mm;
         // 2. Each case rendered and measured.
         std::vector<synth::CheckResult> all;
         int passed = 0, failed = 0;
         for (size_t i = 0; i < suite.cases.size(); ++i) {
             const auto& c = suite.cases[i];
             if (::isatty(2)) std::fprintf(stderr, "check: rendering '%s'…\r", c.name.c_str());
-            for (const auto& r : synth::runCheckCase(c, scores_of_cases[i], targets, model, 1e-3 * opt->tolerance_mm)) {
+            for (const auto& r : synth::runCheckCase(c, scores_of_cases[i], targets, model, simulation)) {
                 std::printf("%s\n", synth::formatCheckLine(r).c_str());
                 (r.pass ? passed : failed)++;
                 all.push_back(r);

@@ -86,8 +86,8 @@ int runClosureFit(const FitOptions& opt) {
     synth::ClosureFitSettings s;
     if (!opt.muscles.empty()) s.muscles = muscleList(opt.muscles, model);
     s.max_evaluations = opt.max_evaluations == FitOptions{}.max_evaluations ? s.max_evaluations : opt.max_evaluations;
-    s.tolerance_m = 1e-3 * opt.tolerance_mm;
-    s.contact_on_curve = opt.contact == "curve";
+    s.simulation.tolerance_m = 1e-3 * opt.tolerance_mm;
+    if (opt.contact == "curve") s.simulation.forces.contact.surface = biomech::ContactSurface::curve;
     const bool tty = ::isatty(2);
     const synth::ClosureFit r = synth::fitClosure(from, model, s, [&](int n, double cost) {
         if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
@@ -153,8 +153,8 @@ Runner addFitCommand(CLI::App& app) {
         s.effort_weight = opt->effort;
         s.max_evaluations = opt->max_evaluations;
         s.fit_lips = !opt->no_lips;
-        s.tolerance_m = 1e-3 * opt->tolerance_mm;
-        s.contact_on_curve = opt->contact == "curve";
+        s.simulation.tolerance_m = 1e-3 * opt->tolerance_mm;
+        if (opt->contact == "curve") s.simulation.forces.contact.surface = biomech::ContactSurface::curve;
         const std::array<double, 3> t{opt->f1, opt->f2, opt->f3};
         const bool tty = ::isatty(2);
         const synth::VowelFit r = synth::fitVowel(t, from, model, s, [&](int n, double cost) {

@@ -125,7 +125,7 @@ Runner addRenderCommand(CLI::App& app) {
         // 1. Inputs: score, targets, model (any problem is a FILE:LINE error, exit 2).
         const scores::Score score = scores::readScore(opt->score);
         requireDuration(score.file, score.segments.back().line, score.duration_s() / opt->rate, opt->max_duration_s,
-                        "the score, after --rate,");
+                        "the score, after --rate,", "--max-duration");
         const scores::TargetTable targets = scores::readTargetTable(opt->targets);
         scores::requireTargets(score, targets);
         const biomech::TongueModel model = biomech::readTongueModel(opt->model);
@@ -134,7 +134,8 @@ Runner addRenderCommand(CLI::App& app) {
         s.articulation.rate = opt->rate;
         s.simulation.frame_s = opt->frame_s;
         s.simulation.tolerance_m = 1e-3 * opt->tolerance_mm;
-        s.simulation.forces.contact_on_curve = opt->contact == "curve";
+        s.simulation.forces.contact.surface =
+            opt->contact == "curve" ? biomech::ContactSurface::curve : biomech::ContactSurface::nodes;
         s.render.sample_rate_hz = opt->fs_hz;
         s.render.noise.seed = opt->seed;
         if (opt->no_noise) {

@@ -58,12 +58,13 @@ Runner addSimulateCommand(CLI::App& app) {
         biomech::SimulationSettings settings;
         settings.frame_s = opt->frame_s;
         settings.tolerance_m = 1e-3 * opt->tolerance_mm;
-        settings.forces.contact_on_curve = opt->contact == "curve";
+        settings.forces.contact.surface =
+            opt->contact == "curve" ? biomech::ContactSurface::curve : biomech::ContactSurface::nodes;
         biomech::TongueSimulation sim(model, settings);
         const MotorCommands commands = readMotorCommands(opt->commands, sim.forces().muscleNames());
         const double t_end = commands.time_s.back();
         if (!(t_end > 0)) throw InputError(opt->commands, 0, "the last command time must be > 0 s");
-        requireDuration(opt->commands, 0, t_end, opt->max_duration_s, "the movement");
+        requireDuration(opt->commands, 0, t_end, opt->max_duration_s, "the movement", "--max-duration");
         const bool tty = ::isatty(2);
         const auto frames = sim.run(commands, 0.0, t_end, [&](double f) {
             if (tty) std::fprintf(stderr, "\rsimulate: %3.0f %%", 100 * f);

@@ -69,7 +69,7 @@ Runner addTubeCommand(CLI::App& app) {
         }
         const double start = seq.startTime_s();
         const double end = seq.frames.size() > 1 ? seq.endTime_s() : start + opt->duration_s;
-        requireDuration(opt->areas, 0, end - start, kDefaultMaxDuration_s, "the sequence");
+        requireDuration(opt->areas, 0, end - start, kDefaultMaxDuration_s, "the sequence", "--max-duration");
         const Waveform w = renderSound(seq, SourceControls::constant(opt->f0_hz), start, end, rs);
         WavScaling scaling;
         scaling.peak_dbfs = opt->peak_dbfs;

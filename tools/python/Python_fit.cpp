@@ -106,7 +106,8 @@ py::list check(const std::string& suite_path, py::object model_arg, py::object t
     const synth::CheckSuite suite = synth::readCheckSuite(suite_path);
     const scores::TargetTable targets = targetsOf(targets_arg);
     const std::shared_ptr<biomech::TongueModel> model = modelOf(model_arg);
-    const std::vector<scores::Score> scores_of_cases = synth::readCheckScores(suite, targets, kDefaultMaxDuration_s);
+    const std::vector<scores::Score> scores_of_cases =
+        synth::readCheckScores(suite, targets, kDefaultMaxDuration_s, "--max-duration");
     const PythonProgress progress{progress_arg};
     py::list out;
     for (size_t i = 0; i < suite.cases.size(); ++i) {

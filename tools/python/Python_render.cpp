@@ -77,7 +77,7 @@ std::unique_ptr<RenderResult> render(py::object score_arg, py::object pitch, dou
     // The inputs as `glossa render` reads them (any problem: ValueError FILE:LINE).
     const scores::Score score = scoreOf(score_arg, pitch);
     requireDuration(score.file, score.segments.back().line, score.duration_s() / rate, max_duration,
-                    "the score, after --rate,");
+                    "the score, after --rate,", "--max-duration");
     const scores::TargetTable targets = targetsOf(targets_arg);
     scores::requireTargets(score, targets);
     auto r = std::make_unique<RenderResult>();

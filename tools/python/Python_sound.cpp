@@ -75,7 +75,7 @@ Waveform tube(py::object areas, double f0_hz, double duration_s, double fs_hz, d
     const double start = seq.startTime_s();
     const double end = seq.frames.size() > 1 ? seq.endTime_s() : start + duration_s;
     requireDuration(pathOf(areas).empty() ? "areas" : pathOf(areas), 0, end - start, kDefaultMaxDuration_s,
-                    "the sequence");
+                    "the sequence", "--max-duration");
     const PythonProgress report{py::none()};
     return withoutGil([&] {
         return renderSound(seq, SourceControls::constant(f0_hz), start, end, rs, [&](double f) { report("sound", f); });

@@ -45,10 +45,7 @@ struct MuscleLaw {
 
 struct ForceSettings {
     MuscleLaw muscle;
-    double contact_stiffness_n_m = 2e4;  // per contact point (WallContact.h)
-    double contact_onset_m = 2e-4;       // the penalty's quadratic onset (C¹ law)
-    double contact_damping_n_s_m = 10;   // normal damping per point: ≈ 2·√(k·m), critical for a surface node
-    bool contact_on_curve = false;       // contact also between the surface nodes (WallContact.h)
+    ContactLaw contact;  // with the walls (WallContact.h)
     bool gravity = false;
 };
 

@@ -1,7 +1,7 @@
 // WallContact: the tongue against the model's walls (palate–velum–pharynx, the floor behind the
 // lower incisors), with analytic derivatives. A C¹ penalty force (≈ k·d for a depth d behind the
 // wall), with normal damping, along the wall's inner normal, at
-//  - every boundary node of the mesh, and, with ContactLaw::on_curve,
+//  - every boundary node of the mesh, and, with ContactSurface::curve,
 //  - the points of the tract face's curve between its nodes (SurfaceCurve.h: the curve the area
 //    function reads, kCurvePointsPerEdge − 1 points per edge). A curve point moves with its
 //    edge's four control nodes, p = C(x₁…x₄); its force F acts on them as Jᵀ·F (J = ∂p/∂x), and
@@ -18,11 +18,15 @@
 
 namespace glossa::biomech {
 
+// Where the walls stop the tongue: at its boundary nodes, or also at the surface curve's points
+// between them (see above; `--contact nodes|curve`).
+enum class ContactSurface { nodes, curve };
+
 struct ContactLaw {
     double stiffness_n_m = 2e4;  // per contact point
     double onset_m = 2e-4;       // the penalty's quadratic onset (C¹ law)
     double damping_n_s_m = 10;   // normal damping per point: ≈ 2·√(k·m), critical for a surface node
-    bool on_curve = false;       // also at the curve's points between nodes (see above)
+    ContactSurface surface = ContactSurface::nodes;
 };
 
 class WallContact {

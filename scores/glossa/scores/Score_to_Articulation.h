@@ -42,7 +42,8 @@ struct Articulation {
 };
 
 struct ArticulationSettings {
-    double rate = 1;  // > 0; 2 = twice as fast
+    static constexpr double kMinRate = 0.1, kMaxRate = 10;  // the speaking rates accepted
+    double rate = 1;                                        // 2 = twice as fast
     double default_f0_start_hz = 100, default_f0_end_hz = 85;
     void validate() const;  // throws std::invalid_argument
 };

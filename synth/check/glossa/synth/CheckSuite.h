@@ -67,16 +67,17 @@ struct TongueModel;
 namespace glossa::synth {
 
 // Every case's score, read and checked against the targets and the duration limit (after the
-// case's rate) before anything renders: a bad one is an InputError at its FILE:LINE.
+// case's rate; `limit` names the setting, core/DurationLimit.h) before anything renders: a bad
+// one is an InputError at its FILE:LINE.
 std::vector<scores::Score> readCheckScores(const CheckSuite& suite, const scores::TargetTable& targets,
-                                           double max_duration_s);
+                                           double max_duration_s, const std::string& limit = "");
 
 // Renders the case's score (read and checked against the targets by the caller: the default
-// pipeline, the case's rate) and measures every expectation. A failed simulation is a
-// SimulationError. `tolerance_m`: the tongue integrator's (SimulationSettings::tolerance_m).
+// pipeline with the tongue's `simulation` settings, the case's rate) and measures every
+// expectation. A failed simulation is a SimulationError.
 std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
                                       const scores::TargetTable& targets, const biomech::TongueModel& model,
-                                      double tolerance_m = biomech::SimulationSettings{}.tolerance_m);
+                                      const biomech::SimulationSettings& simulation = {});
 
 // One result as `glossa check` prints it: "PASS|FAIL case: what = measured, expected range".
 std::string formatCheckLine(const CheckResult& r);

@@ -26,9 +26,8 @@ struct VowelFitSettings {
     double effort_weight = 0.001;  // w
     int max_evaluations = 200;
     double ramp_s = 0.1, hold_s = 0.35;
-    double tolerance_m = biomech::SimulationSettings{}.tolerance_m;  // the tongue integrator's
-    bool contact_on_curve = false;                                   // ForceSettings::contact_on_curve
-    void validate() const;                                           // throws std::invalid_argument
+    biomech::SimulationSettings simulation;  // the tongue's (tolerance, contact); its frame is the hold
+    void validate() const;                   // throws std::invalid_argument
 };
 
 struct VowelFit {
