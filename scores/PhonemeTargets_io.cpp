@@ -130,13 +130,6 @@ TargetTable parseTargetTable(const std::string& text, const std::string& name) {
     return table;
 }
 
-const PhonemeTarget& startEntry(const TargetTable& table, const std::string& phoneme, const std::string& start) {
-    const std::string from = start.empty() ? phoneme : canonicalPhoneme(start);
-    if (from.empty()) throw InputError("--start", 0, "unknown phoneme '" + start + "'");
-    if (!table.phonemes.count(from)) throw InputError(table.file, 0, "no entry '" + from + "' to start from");
-    return table.at(from);
-}
-
 void requireTargets(const Score& score, const TargetTable& table) {
     for (const auto& seg : score.segments)
         if (!table.phonemes.count(seg.phoneme))

@@ -49,6 +49,10 @@ add_test(NAME tongue_model_is_reproducible
          COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/biomech/data/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")
 set_tests_properties(tongue_model_is_reproducible PROPERTIES ENVIRONMENT "TMPDIR=/tmp")
 
+# The folders are the architecture: every include allowed by docs/architecture.md's table, and no
+# command-line string in the library (tests/jobs/test_layers.py).
+add_test(NAME folders_and_command_lines COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs/test_layers.py ${CMAKE_SOURCE_DIR})
+
 # glossa's own acoustic regression suite, run by `glossa check`.
 add_test(NAME regression_suite COMMAND glossa check ${CMAKE_CURRENT_SOURCE_DIR}/regression/suite.toml)
 
@@ -99,6 +103,10 @@ if(GLOSSA_PYTHON)
   set(python_env "PYTHONPATH=$<TARGET_FILE_DIR:glossa_python>" "GLOSSA_PROGRAM=$<TARGET_FILE:glossa>")
   add_test(NAME python_module COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_python.py)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
+  # One definition per job: the program, Python and batch made from each job's table agree on its
+  # options, checks, messages, outputs and bytes (tests/jobs/test_jobs.py).
+  add_test(NAME jobs_front_ends COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/jobs/test_jobs.py)
+  set_tests_properties(jobs_front_ends PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 900)
   add_test(NAME python_example_kak
            COMMAND bash -c "cd \"$1\" && rm -f kak.png && ${Python_EXECUTABLE} \"$0\" kak.png >kak.out && cat kak.out && grep -qE '^F1 of /a/: [0-9]+ Hz exact, [0-9]+ Hz from the sound$' kak.out && head -c 8 kak.png | od -c | grep -q 'P   N   G'"
                    ${CMAKE_SOURCE_DIR}/tools/examples/kak.py ${CMAKE_CURRENT_BINARY_DIR})

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "Bobyqa.h"
-#include "FitCommand.h"
 #include "glossa/InputError.h"
 #include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/TongueModes.h"
@@ -129,14 +128,6 @@ ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueM
     ClosureFit out = feasible.cost < INFINITY ? feasible : best;
     out.evaluations = n;
     return out;
-}
-
-std::string closureFitCommand(const std::string& stop, const ClosureFitSettings& s, const std::string& start) {
-    const ClosureFitSettings d;
-    std::string command = "glossa fit " + stop + " --closure";
-    if (!start.empty()) command += " --start " + start;
-    return command + fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.simulation.tolerance_m,
-                                   s.simulation.forces.contact.surface == biomech::ContactSurface::curve);
 }
 
 std::string closureFitEntry(const std::string& stop, const ClosureFit& r, const scores::PhonemeTarget& stop_start,

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "Bobyqa.h"
-#include "FitCommand.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/biomech/TongueSimulation.h"
@@ -148,35 +147,6 @@ VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeT
     for (int node : surf.contour)
         if (!best.x.empty()) r.contour_m.push_back({best.x[node].x(), best.x[node].y()});
     return r;
-}
-
-std::string fitVowelPhoneme(const std::string& given, bool has_all_formants) {
-    if (!has_all_formants) throw InputError("--F1", 0, "a vowel fit needs --F1, --F2 and --F3");
-    const std::string vowel = scores::canonicalPhoneme(given);
-    if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g")
-        throw InputError("VOWEL", 0, "'" + given + "' is not a vowel");
-    return vowel;
-}
-
-std::string fitStopPhoneme(const std::string& given) {
-    const std::string stop = scores::canonicalPhoneme(given);
-    if (stop != "k" && stop != "g")
-        throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + given + "'");
-    return stop;
-}
-
-std::string vowelFitCommand(const std::string& vowel, const std::array<double, 3>& t, const VowelFitSettings& s,
-                            const std::string& start) {
-    const VowelFitSettings d;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "glossa fit %s --F1 %.0f --F2 %.0f --F3 %.0f --effort %g", vowel.c_str(), t[0], t[1],
-                  t[2], s.effort_weight);
-    std::string command = buf;
-    if (!start.empty()) command += " --start " + start;
-    command += fitOptionText(s.muscles, d.muscles, s.max_evaluations, d.max_evaluations, s.simulation.tolerance_m,
-                             s.simulation.forces.contact.surface == biomech::ContactSurface::curve);
-    if (!s.fit_lips) command += " --no-lips";
-    return command;
 }
 
 std::string vowelFitEntry(const std::string& vowel, const VowelFit& r, const std::string& command) {

@@ -15,7 +15,5 @@ target_link_libraries(fuzz_model PRIVATE glossa_biomech)
 target_link_libraries(fuzz_suite PRIVATE glossa_check)
 target_link_libraries(fuzz_audio PRIVATE glossa_acoustics)
 target_link_libraries(fuzz_formants PRIVATE glossa_acoustics)
-target_sources(fuzz_jobs PRIVATE ${PROJECT_SOURCE_DIR}/tools/jobs/BatchJobs.cpp)
-target_include_directories(fuzz_jobs PRIVATE ${PROJECT_SOURCE_DIR}/tools/jobs)
-target_link_libraries(fuzz_jobs PRIVATE glossa_core nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_jobs PRIVATE glossa_jobs)
 

@@ -5,6 +5,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return glossa::fuzz::readAnything(data, size, [](const std::string& t) {
-        glossa::tools::parseBatchJobs(t, "fuzz.jsonl", [](const std::vector<std::string>&) { return std::string(); });
+        glossa::jobs::parseBatchJobs(t, "fuzz.jsonl", [](const std::vector<std::string>&) { return std::string(); });
     });
 }

@@ -1,6 +1,5 @@
-// glossa batch JOBS.jsonl [--jobs N] [--shard I/N] [--resume]
-// Many glossa runs from a job file (BatchJobs.h), in parallel processes: one status line per
-// job on standard output, a summary, a progress bar on stderr when it is a terminal.
+#include "glossa/jobs/Batch.h"
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -17,38 +16,14 @@
 
 #include "BatchJobs.h"
 #include "BatchState.h"
-#include "Commands.h"
 #include "glossa/AtomicFile.h"
 #include "glossa/CsvTable.h"
 #include "glossa/InputError.h"
+#include "glossa/jobs/CommandLine.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
 namespace {
-
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-struct BatchOptions {
-    std::string jobs_file, shard = "1/1";
-    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    bool resume = false;
-};
-
-// A job's arguments as `glossa` itself would parse them: "" or CLI11's complaint.
-std::string checkArguments(const std::vector<std::string>& argv) {
-    CLI::App app;
-    std::map<CLI::App*, Runner> runners;
-    registerCommands(app, runners);
-    app.require_subcommand(1);
-    std::vector<std::string> reversed(argv.rbegin(), argv.rend());  // CLI11 takes them last first
-    try {
-        app.parse(reversed);
-    } catch (const CLI::CallForHelp&) { return "--help is not a job"; } catch (const CLI::ParseError& e) {
-        return e.what();
-    }
-    return "";
-}
 
 // "I/N" with 1 ≤ I ≤ N, or {0, 0}.
 std::pair<int, int> parseShard(const std::string& s) {
@@ -58,6 +33,52 @@ std::pair<int, int> parseShard(const std::string& s) {
         return {0, 0};
     return {i, n};
 }
+
+std::string shardProblem(const std::string& s) {
+    return parseShard(s).first ? std::string() : "expected I/N with 1 <= I <= N";
+}
+
+}  // namespace
+
+const Job<BatchRequest>& batchJob() {
+    using R = BatchRequest;
+    static const Job<R> job{
+        "batch",
+        "Run many glossa jobs from a JSON-lines file, in parallel, resumable, sharded",
+        "The first key names the command and holds its arguments; other keys are options (\"o\" = -o, \"rate\" = "
+        "--rate,\n"
+        "true = a flag, an array = several values; \"stdout\": FILE keeps the command's standard output). Each job "
+        "runs\n"
+        "in the job file's folder. One status line per job, then a summary. Exit 0 when every job succeeded, 1 when "
+        "some\n"
+        "failed, 2 on a bad job file (JOBS:LINE: problem; nothing is run). Outputs are byte-identical whatever --jobs\n"
+        "or --shard.",
+        {
+            {.names = "JOBS",
+             .field = &R::jobs_file,
+             .help = "one JSON object per line: {\"render\": \"kak.score\", \"rate\": 2, \"o\": \"out/kak2.wav\"}",
+             .flags = kRequired,
+             .python = "job_file"},
+            {.names = "-j,--jobs", .field = &R::jobs, .help = "jobs run at once", .check = inRange(1, 1024)},
+            {.names = "--shard",
+             .field = &R::shard,
+             .help = "run only shard I of N: the jobs k (0-based) with k mod N = I - 1",
+             .check = ofForm(shardProblem, "I/N")},
+            {.names = "--resume",
+             .field = &R::resume,
+             .help = "skip the jobs whose outputs are complete (marked in JOBS.done/)"},
+            {.names = "--dry-run",
+             .field = &R::dry_run,
+             .help = "check the job file and print each job of the shard, its command and the files it writes; run "
+                     "nothing"},
+        }};
+    return job;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
 
 struct Running {
     size_t job;
@@ -85,7 +106,7 @@ void prepareOutputs(const BatchJob& job, const fs::path& dir) {
 }
 
 // Starts one job as a child `glossa` in the job folder; its stderr goes to an anonymous file.
-Running start(const BatchJob& job, size_t index, const std::string& self, const fs::path& dir) {
+Running start(const BatchJob& job, size_t index, const std::string& program, const fs::path& dir) {
     prepareOutputs(job, dir);
     Running r{index, -1, ::memfd_create("glossa-batch-stderr", MFD_CLOEXEC), nullptr, Clock::now()};
     if (r.stderr_fd < 0) throw std::runtime_error("batch: cannot capture a job's messages");
@@ -95,7 +116,7 @@ Running start(const BatchJob& job, size_t index, const std::string& self, const 
         out_fd = ::open(r.stdout_file->temporaryPath().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
         if (out_fd < 0) throw std::runtime_error(job.stdout_file + ": cannot write");
     }
-    std::vector<char*> argv{const_cast<char*>(self.c_str())};
+    std::vector<char*> argv{const_cast<char*>(program.c_str())};
     for (const std::string& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     const std::string where = dir.string();
@@ -108,7 +129,7 @@ Running start(const BatchJob& job, size_t index, const std::string& self, const 
         if (::chdir(where.c_str()) != 0) ::_exit(126);
         ::dup2(out_fd >= 0 ? out_fd : null_fd, 1);
         ::dup2(r.stderr_fd, 2);
-        ::execv(self.c_str(), argv.data());
+        ::execv(program.c_str(), argv.data());
         ::_exit(127);
     }
     if (out_fd >= 0) ::close(out_fd);
@@ -134,48 +155,50 @@ std::string lastMessage(int fd) {
 
 class Batch {
 public:
-    Batch(std::vector<BatchJob> jobs, const BatchOptions& opt, fs::path dir)
+    Batch(std::vector<BatchJob> jobs, const BatchRequest& r, fs::path dir, Reporter& report)
         : jobs_(std::move(jobs)),
-          opt_(opt),
+          r_(r),
           dir_(std::move(dir)),
-          state_(fs::absolute(opt.jobs_file).string() + ".done", dir_.string()),
-          tty_(::isatty(2) != 0) {}
+          state_(fs::absolute(r.jobs_file).string() + ".done", dir_.string()),
+          report_(report) {}
+    ~Batch();  // stops the jobs still running (the call was interrupted)
 
-    int run(const std::vector<size_t>& mine);
+    BatchOutcome run(const std::vector<size_t>& mine);
 
 private:
     void finish(Running& r, int status);
-    void report(const BatchJob& job, const char* what, const std::string& detail);
-    void drawBar(size_t running) const;
+    void status(const BatchJob& job, const char* what, const std::string& detail);
+    pid_t waitForOne(int& status);
 
     std::vector<BatchJob> jobs_;
-    const BatchOptions& opt_;
+    const BatchRequest& r_;
     fs::path dir_;
     BatchState state_;
-    bool tty_;
-    size_t total_ = 0, done_ = 0, ok_ = 0, skipped_ = 0;
-    std::vector<int> failed_lines_;
+    Reporter& report_;
+    std::map<pid_t, Running> running_;
+    BatchOutcome out_;
+    size_t done_ = 0;
 };
 
-void Batch::report(const BatchJob& job, const char* what, const std::string& detail) {
+Batch::~Batch() {
+    for (auto& [pid, r] : running_) {
+        ::kill(pid, SIGTERM);
+        int ignored = 0;
+        ::waitpid(pid, &ignored, 0);
+        ::close(r.stderr_fd);
+    }
+}
+
+void Batch::status(const BatchJob& job, const char* what, const std::string& detail) {
     ++done_;
-    if (tty_) std::fprintf(stderr, "\r\033[K");
-    std::printf("%-7s %zu/%zu line %d: %s%s\n", what, done_, total_, job.line, job.summary.c_str(), detail.c_str());
-    std::fflush(stdout);
+    char head[64];
+    std::snprintf(head, sizeof head, "%-7s %zu/%zu line %d: ", what, done_, out_.jobs, job.line);
+    report_.print(head + job.summary + detail + "\n");
 }
 
-void Batch::drawBar(size_t running) const {
-    if (!tty_) return;
-    constexpr int kWidth = 30;
-    const int full = total_ ? static_cast<int>(kWidth * done_ / total_) : kWidth;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu, %zu running", std::string(static_cast<size_t>(full), '#').c_str(),
-                 std::string(static_cast<size_t>(kWidth - full), '.').c_str(), done_, total_, running);
-    std::fflush(stderr);
-}
-
-void Batch::finish(Running& r, int status) {
+void Batch::finish(Running& r, int status_code) {
     const BatchJob& job = jobs_[r.job];
-    const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const int rc = WIFEXITED(status_code) ? WEXITSTATUS(status_code) : 128 + WTERMSIG(status_code);
     const std::string message = lastMessage(r.stderr_fd);
     ::close(r.stderr_fd);
     char seconds[32];
@@ -188,86 +211,87 @@ void Batch::finish(Running& r, int status) {
         }
     } catch (const std::exception& e) { problem = e.what(); }
     if (rc == 0 && problem.empty()) {
-        ++ok_;
-        report(job, "ok", seconds);
+        ++out_.ok;
+        status(job, "ok", seconds);
         return;
     }
-    failed_lines_.push_back(job.line);
-    report(job, "FAILED",
+    out_.failed_lines.push_back(job.line);
+    status(job, "FAILED",
            std::string(seconds) + ": exit " + std::to_string(rc) + ": " + (problem.empty() ? message : problem));
 }
 
-int Batch::run(const std::vector<size_t>& mine) {
-    total_ = mine.size();
-    const std::string self = fs::read_symlink("/proc/self/exe").string();
-    std::map<pid_t, Running> running;
-    for (size_t next = 0; next < mine.size() || !running.empty();) {
-        if (next < mine.size() && running.size() < static_cast<size_t>(opt_.jobs)) {
+// The next running job to end. Only the batch's own children are waited for (in a Python
+// process others may run), polled every 10 ms; progress is told every 0.1 s (Ctrl-C in Python).
+pid_t Batch::waitForOne(int& status_code) {
+    for (int tick = 0;; ++tick) {
+        for (const auto& [pid, r] : running_)
+            if (::waitpid(pid, &status_code, WNOHANG) == pid) return pid;
+        if (tick % 10 == 0)
+            report_.progress("jobs", out_.jobs ? static_cast<double>(done_) / out_.jobs : 1.0,
+                             std::to_string(running_.size()) + " running");
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+}
+
+BatchOutcome Batch::run(const std::vector<size_t>& mine) {
+    out_.jobs = mine.size();
+    for (size_t next = 0; next < mine.size() || !running_.empty();) {
+        if (next < mine.size() && running_.size() < static_cast<size_t>(r_.jobs)) {
             const BatchJob& job = jobs_[mine[next]];
-            if (opt_.resume && state_.complete(job)) {
-                ++skipped_;
-                report(job, "skipped", " (complete)");
+            if (r_.resume && state_.complete(job)) {
+                ++out_.skipped;
+                status(job, "skipped", " (complete)");
             } else {
                 state_.forget(job);
-                Running r = start(job, mine[next], self, dir_);
-                running.emplace(r.pid, std::move(r));
+                Running started = start(job, mine[next], r_.program, dir_);
+                running_.emplace(started.pid, std::move(started));
             }
             ++next;
-            drawBar(running.size());
             continue;
         }
-        int status = 0;
-        const pid_t pid = ::waitpid(-1, &status, 0);
-        const auto it = running.find(pid);
-        if (it == running.end()) continue;
-        finish(it->second, status);
-        running.erase(it);
-        drawBar(running.size());
+        int status_code = 0;
+        const pid_t pid = waitForOne(status_code);
+        finish(running_.at(pid), status_code);
+        running_.erase(pid);
     }
-    if (tty_) std::fprintf(stderr, "\r\033[K");
     std::string lines;
-    for (int l : failed_lines_) lines += (lines.empty() ? " (line " : ", ") + std::to_string(l);
+    for (int l : out_.failed_lines) lines += (lines.empty() ? " (line " : ", ") + std::to_string(l);
     if (!lines.empty()) lines += ")";
-    std::printf("batch: %zu jobs: %zu ok, %zu skipped, %zu failed%s\n", total_, ok_, skipped_, failed_lines_.size(),
-                lines.c_str());
-    return failed_lines_.empty() ? kOk : kCheckFailed;
+    char summary[128];
+    std::snprintf(summary, sizeof summary, "batch: %zu jobs: %zu ok, %zu skipped, %zu failed", out_.jobs, out_.ok,
+                  out_.skipped, out_.failed_lines.size());
+    report_.print(summary + lines + "\n");
+    return out_;
+}
+
+// --dry-run: each job, its command and the files it writes.
+BatchOutcome dryRun(const std::vector<BatchJob>& jobs, const std::vector<size_t>& mine, Reporter& report) {
+    BatchOutcome out;
+    out.jobs = mine.size();
+    for (size_t k : mine) {
+        const BatchJob& job = jobs[k];
+        std::string line = "line " + std::to_string(job.line) + ": glossa";
+        for (const std::string& a : job.argv) line += " " + a;
+        line += " →";
+        for (const std::string& o : job.outputs) line += " " + o;
+        report.print(line + "\n");
+    }
+    return out;
 }
 
 }  // namespace
 
-Runner addBatchCommand(CLI::App& app) {
-    auto opt = std::make_shared<BatchOptions>();
-    CLI::App* sub =
-        app.add_subcommand("batch", "Run many glossa jobs from a JSON-lines file, in parallel, resumable, sharded");
-    sub->add_option("JOBS", opt->jobs_file,
-                    "one JSON object per line: {\"render\": \"kak.score\", \"rate\": 2, \"o\": \"out/kak2.wav\"}")
-        ->required();
-    sub->add_option("-j,--jobs", opt->jobs, "jobs run at once")->capture_default_str()->check(CLI::Range(1, 1024));
-    sub->add_option("--shard", opt->shard, "run only shard I of N: the jobs k (0-based) with k mod N = I - 1")
-        ->capture_default_str()
-        ->check(CLI::Validator(
-            [](std::string& s) { return parseShard(s).first ? std::string() : "expected I/N with 1 <= I <= N"; },
-            "I/N"));
-    sub->add_flag("--resume", opt->resume, "skip the jobs whose outputs are complete (marked in JOBS.done/)");
-    sub->footer(
-        "The first key names the command and holds its arguments; other keys are options (\"o\" = -o, \"rate\" = "
-        "--rate,\n"
-        "true = a flag, an array = several values; \"stdout\": FILE keeps the command's standard output). Each job "
-        "runs\n"
-        "in the job file's folder. One status line per job, then a summary. Exit 0 when every job succeeded, 1 when "
-        "some\n"
-        "failed, 2 on a bad job file (JOBS:LINE: problem; nothing is run). Outputs are byte-identical whatever --jobs\n"
-        "or --shard.");
-    return [opt]() {
-        const auto [shard, shards] = parseShard(opt->shard);
-        std::vector<BatchJob> jobs = parseBatchJobs(readTextFile(opt->jobs_file), opt->jobs_file, checkArguments);
-        std::vector<size_t> mine;
-        for (size_t k = 0; k < jobs.size(); ++k)
-            if (static_cast<int>(k % static_cast<size_t>(shards)) == shard - 1) mine.push_back(k);
-        fs::path dir = fs::absolute(opt->jobs_file).parent_path();
-        Batch batch(std::move(jobs), *opt, std::move(dir));
-        return batch.run(mine);
-    };
+BatchOutcome batch(const BatchRequest& r, Reporter& report) {
+    validate(batchJob(), r);
+    const auto [shard, shards] = parseShard(r.shard);
+    std::vector<BatchJob> jobs = parseBatchJobs(readTextFile(r.jobs_file), r.jobs_file, commandLineProblem);
+    std::vector<size_t> mine;
+    for (size_t k = 0; k < jobs.size(); ++k)
+        if (static_cast<int>(k % static_cast<size_t>(shards)) == shard - 1) mine.push_back(k);
+    if (r.dry_run) return dryRun(jobs, mine, report);
+    fs::path dir = fs::absolute(r.jobs_file).parent_path();
+    Batch b(std::move(jobs), r, std::move(dir), report);
+    return b.run(mine);
 }
 
-}  // namespace glossa::tools
+}  // namespace glossa::jobs

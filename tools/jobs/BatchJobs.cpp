@@ -6,8 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "glossa/InputError.h"
+#include "glossa/jobs/Options.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
 namespace {
 
@@ -43,6 +44,16 @@ void addValues(const Json& v, const std::string& key, std::vector<std::string>& 
     throw InputError(name, line, "\"" + key + "\": a string, number, boolean or array expected");
 }
 
+// The command's output option of this key (-o and --output are one), or nullptr.
+const OptionInfo* outputOption(const JobInfo* info, const std::string& key) {
+    if (!info) return nullptr;
+    for (const OptionInfo& o : info->options) {
+        const std::vector<std::string> keys = o.keys();
+        if ((o.flags & kOutput) && std::find(keys.begin(), keys.end(), key) != keys.end()) return &o;
+    }
+    return nullptr;
+}
+
 BatchJob parseJob(const std::string& text, const std::string& name, int line, const ArgumentCheck& check) {
     Json j;
     try {
@@ -64,8 +75,8 @@ BatchJob parseJob(const std::string& text, const std::string& name, int line, co
     job.argv.push_back(command);
     if (!j.begin().value().is_null()) addValues(j.begin().value(), command, job.argv, name, line);
     job.summary = command + (job.argv.size() > 1 ? " " + job.argv[1] : "");  // the first argument names the job best
-    const auto& outs = outputOptions(command);
-    bool output_named = false;
+    const JobInfo* info = findJob(command);  // an unknown command is refused by the check below
+    std::vector<const OptionInfo*> named;    // the output options the job gives
     for (auto it = std::next(j.begin()); it != j.end(); ++it) {
         const std::string& key = it.key();
         if (key == "stdout") {
@@ -84,34 +95,22 @@ BatchJob parseJob(const std::string& text, const std::string& name, int line, co
         }
         job.argv.push_back(flag);
         addValues(it.value(), key, job.argv, name, line);
-        if (std::find(outs.begin(), outs.end(), key) != outs.end()) {
+        if (const OptionInfo* o = outputOption(info, key)) {
             job.outputs.push_back(argumentText(it.value()));
-            output_named = output_named || key == "o" || key == "output";
+            named.push_back(o);
         }
     }
-    if (command == "render" && !output_named) job.outputs.push_back("out.wav");  // render's default -o
+    if (info)  // an output option not given writes its default, if it has one (render's out.wav)
+        for (const OptionInfo& o : info->options)
+            if ((o.flags & kOutput) && !o.default_text.empty() &&
+                std::find(named.begin(), named.end(), &o) == named.end())
+                job.outputs.push_back(o.default_text);
     if (const std::string problem = check(job.argv); !problem.empty())
         throw InputError(name, line, command + ": " + problem);
     return job;
 }
 
 }  // namespace
-
-const std::vector<std::string>& outputOptions(const std::string& command) {
-    static const std::map<std::string, std::vector<std::string>> table = {
-        {"render", {"o", "output", "formants", "areas", "motion", "contours", "textgrid", "svg", "html"}},
-        {"tube", {"o", "output"}},
-        {"transfer", {"spectrum"}},
-        {"formants", {"o", "output"}},
-        {"model", {"svg"}},
-        {"simulate", {"o", "output", "contours"}},
-        {"check", {"junit"}},
-        {"fit", {"o", "output", "report"}},
-        {"plot", {"o", "output", "png"}}};
-    static const std::vector<std::string> none;
-    const auto it = table.find(command);
-    return it == table.end() ? none : it->second;
-}
 
 std::vector<BatchJob> parseBatchJobs(const std::string& text, const std::string& name, const ArgumentCheck& check) {
     if (text.find('\0') != std::string::npos) throw InputError(name, 1, "not a text file (contains NUL bytes)");
@@ -135,4 +134,4 @@ std::vector<BatchJob> parseBatchJobs(const std::string& text, const std::string&
     return jobs;
 }
 
-}  // namespace glossa::tools
+}  // namespace glossa::jobs

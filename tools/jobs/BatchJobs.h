@@ -4,13 +4,15 @@
 //   {"transfer": "a.csv", "lossless": true, "stdout": "out/a_formants.csv"}
 // A one-letter key is `-k`, a longer one `--key`; true is a flag, false leaves it out, an array
 // gives several values. "stdout" names a file that receives the command's standard output.
-// Relative paths are relative to the job file's folder (each job runs there).
+// Relative paths are relative to the job file's folder (each job runs there). The files a job
+// writes are the values of its command's output options, and the defaults of those not given
+// (render's out.wav), from the command's table (glossa/jobs/Options.h).
 #pragma once
 #include <functional>
 #include <string>
 #include <vector>
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
 struct BatchJob {
     int line = 0;                      // in the job file
@@ -29,7 +31,4 @@ using ArgumentCheck = std::function<std::string(const std::vector<std::string>& 
 // InputError at FILE:LINE (FILE:LINE:COL for JSON syntax).
 std::vector<BatchJob> parseBatchJobs(const std::string& text, const std::string& name, const ArgumentCheck& check);
 
-// The options of each command that name files it writes.
-const std::vector<std::string>& outputOptions(const std::string& command);
-
-}  // namespace glossa::tools
+}  // namespace glossa::jobs

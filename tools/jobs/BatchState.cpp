@@ -9,7 +9,7 @@
 
 #include "glossa/AtomicFile.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
 namespace fs = std::filesystem;
 
@@ -76,4 +76,4 @@ void BatchState::forget(const BatchJob& job) const {
     fs::remove(markerPath(job), ignored);
 }
 
-}  // namespace glossa::tools
+}  // namespace glossa::jobs

@@ -8,7 +8,7 @@
 
 #include "BatchJobs.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
 class BatchState {
 public:
@@ -27,4 +27,4 @@ private:
 // FNV-1a, 64 bits, as 16 hexadecimal digits.
 std::string fnv1a64Hex(const std::string& bytes);
 
-}  // namespace glossa::tools
+}  // namespace glossa::jobs

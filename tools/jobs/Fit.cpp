@@ -1,32 +1,154 @@
-// glossa fit VOWEL --F1 HZ --F2 HZ --F3 HZ [--start PHONEME] [--muscles LIST] [--effort W]
-//                  [--max-evaluations N] [-o TARGET.toml] [--report REPORT.csv]
-// glossa fit k --closure [--start PHONEME] [--muscles LIST] [--max-evaluations N] [-o …] [--report …]
-// A vowel's λ targets and lip tube from formant targets with minimal effort (Formants_to_Targets);
-// a velar stop's λ targets: the least effort that closes the tract at the velum (Closure_to_Targets).
-#include <unistd.h>
+#include "glossa/jobs/Fit.h"
+
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <sstream>
 
-#include "Commands.h"
+#include "Rows.h"
 #include "glossa/AtomicFile.h"
 #include "glossa/InputError.h"
 #include "glossa/scores/Score.h"
-#include "glossa/synth/Closure_to_Targets.h"
-#include "glossa/synth/Formants_to_Targets.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
+
+const Job<FitRequest>& fitJob() {
+    using R = FitRequest;
+    // The order of the rows is the order of the recorded command's options.
+    static const Job<R> job{
+        "fit",
+        "Find a vowel's λ targets and lips from formant targets with minimal effort (Perrier & Ma 2008)",
+        "Cost = Σ ln²(F_i/T_i) + w·Σ F_m/F_max,m over F1–F3 of the posture held 0.35 s after a 0.1 s ramp.",
+        {
+            {.names = "VOWEL",
+             .field = &R::phoneme,
+             .help = "the vowel (X-SAMPA or IPA), or with --closure the stop (k, g)",
+             .flags = kRequired | kRecorded,
+             .python = "phoneme"},
+            {.names = "--F1",
+             .field = &R::f1_hz,
+             .help = "target F1 (vowels: required)",
+             .unit = "Hz",
+             .check = inRange(100, 1500),
+             .flags = kRecorded,
+             .python = "F1"},
+            {.names = "--F2",
+             .field = &R::f2_hz,
+             .help = "target F2 (vowels: required)",
+             .unit = "Hz",
+             .check = inRange(400, 3500),
+             .flags = kRecorded,
+             .python = "F2"},
+            {.names = "--F3",
+             .field = &R::f3_hz,
+             .help = "target F3 (vowels: required)",
+             .unit = "Hz",
+             .check = inRange(1200, 4500),
+             .flags = kRecorded,
+             .python = "F3"},
+            {.names = "--closure",
+             .field = &R::closure,
+             .help = "fit a velar stop: the least effort that occludes the tract at the velum with "
+                     "0.5–5 N of contact (default muscles GGP,GGM,GGA,STY,HG,MH,IL,SL,VERT; λ within −100…0 mm)",
+             .flags = kRecorded},
+            {.names = "--effort",
+             .field = &R::effort,
+             .help = "weight w of the effort term",
+             .check = inRange(0, 10),
+             .flags = kRecorded | kAlwaysRecorded},
+            {.names = "--start",
+             .field = &R::start,
+             .help = "start from this phoneme's entry in the target table (default: the vowel's own)",
+             .flags = kRecorded},
+            {.names = "--muscles",
+             .field = &R::muscles,
+             .help = "muscles to fit, comma-separated (default GGP,GGM,GGA,STY,HG,IL,SL,VERT)",
+             .flags = kRecorded},
+            {.names = "--max-evaluations",
+             .field = &R::max_evaluations,
+             .help = "tongue simulations at most (default 200; with --closure 300)",
+             .check = inRange(1, 5000),
+             .flags = kRecorded},
+            toleranceRow(&R::tolerance_mm),
+            contactRow(&R::contact),
+            {.names = "--no-lips",
+             .field = &R::no_lips,
+             .help = "keep the start's lip tube",
+             .flags = kRecorded | kNegated,
+             .python = "lips"},
+            {.names = "-o,--output",
+             .field = &R::output,
+             .help = "write the fitted [phoneme.V] entry (TOML; default: standard output)",
+             .flags = kOutput},
+            {.names = "--report",
+             .field = &R::report,
+             .help = "fit report CSV: targets, achieved formants, effort, evaluations, tongue contour",
+             .flags = kOutput},
+            modelRow(&R::model),
+            targetsRow(&R::targets, "phoneme target table with the start (TOML)"),
+        }};
+    return job;
+}
 
 namespace {
 
-struct FitOptions {
-    std::string vowel, start, muscles, output, report, contact = "nodes";
-    std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
-    double f1 = 0, f2 = 0, f3 = 0, effort = 0.001, tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
-    int max_evaluations = 200;
-    bool no_lips = false, closure = false;
-};
+// The phoneme of a fit, checked: a vowel with its three formant targets, or a velar stop.
+std::string fitPhoneme(const FitRequest& r) {
+    if (r.closure) {
+        const std::string stop = scores::canonicalPhoneme(r.phoneme);
+        if (stop != "k" && stop != "g")
+            throw InputError("VOWEL", 0, "--closure fits a velar stop (k, g), not '" + r.phoneme + "'");
+        return stop;
+    }
+    if (!r.f1_hz || !r.f2_hz || !r.f3_hz) throw InputError("--F1", 0, "a vowel fit needs --F1, --F2 and --F3");
+    const std::string vowel = scores::canonicalPhoneme(r.phoneme);
+    if (vowel.empty() || vowel == "_" || vowel == "k" || vowel == "g")
+        throw InputError("VOWEL", 0, "'" + r.phoneme + "' is not a vowel");
+    return vowel;
+}
+
+// The entry a fit starts from: --start in any spelling, or the phoneme's own.
+const scores::PhonemeTarget& startEntry(const scores::TargetTable& table, const std::string& phoneme,
+                                        const std::string& start) {
+    const std::string from = start.empty() ? phoneme : scores::canonicalPhoneme(start);
+    if (from.empty()) throw InputError("--start", 0, "unknown phoneme '" + start + "'");
+    if (!table.phonemes.count(from)) throw InputError(table.file, 0, "no entry '" + from + "' to start from");
+    return table.at(from);
+}
+
+std::vector<std::string> muscleList(const std::string& list, const biomech::TongueModel& model) {
+    std::vector<std::string> out;
+    std::stringstream ss(list);
+    for (std::string m; std::getline(ss, m, ',');)
+        if (!model.muscle(m))
+            throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
+        else
+            out.push_back(m);
+    return out;
+}
+
+biomech::SimulationSettings simulationOf(const FitRequest& r) {
+    biomech::SimulationSettings s;
+    s.tolerance_m = 1e-3 * r.tolerance_mm;
+    s.forces.contact.surface = r.contact;
+    return s;
+}
+
+// The command that reproduces the fit: the recorded rows that apply to its kind, the muscles
+// and the budget only when not the fit's own.
+std::string recordedCommand(const FitRequest& given, const std::string& phoneme,
+                            const std::vector<std::string>& muscles, const std::vector<std::string>& default_muscles,
+                            int evaluations, int default_evaluations) {
+    FitRequest r = given;
+    r.phoneme = phoneme;  // canonical
+    return commandLine(fitJob(), r, [&](const Option<FitRequest>& o) {
+        const std::string name = describe(o).name();
+        if (name == "--muscles") return muscles != default_muscles;
+        if (name == "--max-evaluations") return evaluations != default_evaluations;
+        if (r.closure)
+            return name != "--F1" && name != "--F2" && name != "--F3" && name != "--effort" && name != "--no-lips";
+        return true;
+    });
+}
 
 std::string closureReportCsv(const synth::ClosureFit& r, const biomech::TongueModel& model) {
     std::ostringstream o;
@@ -47,7 +169,7 @@ std::string closureReportCsv(const synth::ClosureFit& r, const biomech::TongueMo
     return o.str();
 }
 
-std::string reportCsv(const std::array<double, 3>& t, const synth::VowelFit& r) {
+std::string vowelReportCsv(const std::array<double, 3>& t, const synth::VowelFit& r) {
     std::ostringstream o;
     char buf[120];
     o << "quantity,value\n";
@@ -67,113 +189,92 @@ std::string reportCsv(const std::array<double, 3>& t, const synth::VowelFit& r) 
     return o.str();
 }
 
-std::vector<std::string> muscleList(const std::string& list, const biomech::TongueModel& model) {
-    std::vector<std::string> out;
-    std::stringstream ss(list);
-    for (std::string m; std::getline(ss, m, ',');)
-        if (!model.muscle(m))
-            throw InputError("--muscles", 0, "unknown muscle '" + m + "'");
-        else
-            out.push_back(m);
-    return out;
+// Progress: the share of the budget used, and the best cost so far.
+std::function<void(int, double)> fitProgress(Reporter& report, int budget) {
+    return [&report, budget](int n, double cost) {
+        char detail[64];
+        std::snprintf(detail, sizeof detail, "%d simulations, cost %.5f", n, cost);
+        report.progress("fit", static_cast<double>(n) / budget, detail);
+    };
 }
 
-int runClosureFit(const FitOptions& opt) {
-    const std::string stop = synth::fitStopPhoneme(opt.vowel);
-    const scores::TargetTable table = scores::readTargetTable(opt.targets);
-    const scores::PhonemeTarget& from = scores::startEntry(table, stop, opt.start);
-    const biomech::TongueModel model = biomech::readTongueModel(opt.model);
+void fitClosure(const FitRequest& r, const scores::TargetTable& table, const scores::PhonemeTarget& from,
+                const biomech::TongueModel& model, Reporter& report, FitResult& res) {
     synth::ClosureFitSettings s;
-    if (!opt.muscles.empty()) s.muscles = muscleList(opt.muscles, model);
-    s.max_evaluations = opt.max_evaluations == FitOptions{}.max_evaluations ? s.max_evaluations : opt.max_evaluations;
-    s.simulation.tolerance_m = 1e-3 * opt.tolerance_mm;
-    if (opt.contact == "curve") s.simulation.forces.contact.surface = biomech::ContactSurface::curve;
-    const bool tty = ::isatty(2);
-    const synth::ClosureFit r = synth::fitClosure(from, model, s, [&](int n, double cost) {
-        if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
-    });
-    if (tty) std::fprintf(stderr, "\n");
+    const synth::ClosureFitSettings d;
+    if (!r.muscles.empty()) s.muscles = muscleList(r.muscles, model);
+    if (r.max_evaluations) s.max_evaluations = *r.max_evaluations;
+    s.simulation = simulationOf(r);
+    res.max_evaluations = s.max_evaluations;
+    res.contact_min_n = s.contact_min_n;
+    res.contact_max_n = s.contact_max_n;
+    res.stop = synth::fitClosure(from, model, s, fitProgress(report, s.max_evaluations));
+    const synth::ClosureFit& c = res.stop;
+    res.closed = c.closure.occluded && c.closure.contact_force_n >= s.contact_min_n &&
+                 c.closure.contact_force_n <= s.contact_max_n;
+    res.command = recordedCommand(r, res.phoneme, s.muscles, d.muscles, s.max_evaluations, d.max_evaluations);
     // The stop's lips, glottis and aspiration from the start entry (/k/'s when it starts from a vowel).
-    const std::string entry =
-        synth::closureFitEntry(stop, r, from.stop ? from : table.at("k"), synth::closureFitCommand(stop, s, opt.start));
-    if (!opt.report.empty()) writeTextFileAtomically(opt.report, closureReportCsv(r, model));
-    if (opt.output.empty())
-        std::fwrite(entry.data(), 1, entry.size(), stdout);
-    else
-        writeTextFileAtomically(opt.output, entry);
-    std::fprintf(stderr,
-                 "fit: %s at (%.1f, %.1f) mm, velar area %.4f cm2, contact %.2f N, effort %.3f, %d simulations\n",
-                 r.closure.occluded ? "occluded" : "NOT occluded", r.closure.place_x_m * 1e3, r.closure.place_y_m * 1e3,
-                 r.closure.velar_area_m2 * 1e4, r.closure.contact_force_n, r.effort, r.evaluations);
-    const bool closed = r.closure.occluded && r.closure.contact_force_n >= s.contact_min_n &&
-                        r.closure.contact_force_n <= s.contact_max_n;
-    return closed ? static_cast<int>(kOk) : static_cast<int>(kSimulationFailed);
+    res.entry = synth::closureFitEntry(res.phoneme, c, from.stop ? from : table.at("k"), res.command);
+    res.report_csv = closureReportCsv(c, model);
+}
+
+void fitVowel(const FitRequest& r, const scores::PhonemeTarget& from, const biomech::TongueModel& model,
+              Reporter& report, FitResult& res) {
+    synth::VowelFitSettings s;
+    const synth::VowelFitSettings d;
+    if (!r.muscles.empty()) s.muscles = muscleList(r.muscles, model);
+    s.effort_weight = r.effort;
+    if (r.max_evaluations) s.max_evaluations = *r.max_evaluations;
+    s.fit_lips = !r.no_lips;
+    s.simulation = simulationOf(r);
+    res.max_evaluations = s.max_evaluations;
+    const std::array<double, 3> t{*r.f1_hz, *r.f2_hz, *r.f3_hz};
+    res.vowel = synth::fitVowel(t, from, model, s, fitProgress(report, s.max_evaluations));
+    if (res.vowel.formants.size() < 3) throw SimulationError("fit: no candidate gave an open vowel tract");
+    res.command = recordedCommand(r, res.phoneme, s.muscles, d.muscles, s.max_evaluations, d.max_evaluations);
+    res.entry = synth::vowelFitEntry(res.phoneme, res.vowel, res.command);
+    res.report_csv = vowelReportCsv(t, res.vowel);
+}
+
+std::string summaryLine(const FitRequest& r, const FitResult& res) {
+    char line[256];
+    if (r.closure) {
+        const synth::ClosureFit& c = res.stop;
+        std::snprintf(line, sizeof line,
+                      "fit: %s at (%.1f, %.1f) mm, velar area %.4f cm2, contact %.2f N, effort %.3f, %d simulations",
+                      c.closure.occluded ? "occluded" : "NOT occluded", c.closure.place_x_m * 1e3,
+                      c.closure.place_y_m * 1e3, c.closure.velar_area_m2 * 1e4, c.closure.contact_force_n, c.effort,
+                      c.evaluations);
+    } else {
+        const synth::VowelFit& v = res.vowel;
+        std::snprintf(line, sizeof line, "fit: %.0f/%.0f/%.0f Hz for %.0f/%.0f/%.0f, effort %.3f, %d simulations",
+                      v.formants[0].frequency_hz, v.formants[1].frequency_hz, v.formants[2].frequency_hz, *r.f1_hz,
+                      *r.f2_hz, *r.f3_hz, v.effort, v.evaluations);
+    }
+    return line;
 }
 
 }  // namespace
 
-Runner addFitCommand(CLI::App& app) {
-    auto opt = std::make_shared<FitOptions>();
-    CLI::App* sub = app.add_subcommand(
-        "fit", "Find a vowel's λ targets and lips from formant targets with minimal effort (Perrier & Ma 2008)");
-    sub->add_option("VOWEL", opt->vowel, "the vowel (X-SAMPA or IPA), or with --closure the stop (k, g)")->required();
-    sub->add_option("--F1", opt->f1, "target F1, Hz (vowels: required)")->check(CLI::Range(100.0, 1500.0));
-    sub->add_option("--F2", opt->f2, "target F2, Hz (vowels: required)")->check(CLI::Range(400.0, 3500.0));
-    sub->add_option("--F3", opt->f3, "target F3, Hz (vowels: required)")->check(CLI::Range(1200.0, 4500.0));
-    sub->add_flag("--closure", opt->closure,
-                  "fit a velar stop: the least effort that occludes the tract at the velum with "
-                  "0.5–5 N of contact (default muscles GGP,GGM,GGA,STY,HG,MH,IL,SL,VERT; λ within −100…0 mm)");
-    sub->add_option("--start", opt->start,
-                    "start from this phoneme's entry in the target table (default: the vowel's own)");
-    sub->add_option("--muscles", opt->muscles,
-                    "muscles to fit, comma-separated (default GGP,GGM,GGA,STY,HG,IL,SL,VERT)");
-    sub->add_option("--effort", opt->effort, "weight w of the effort term")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 10.0));
-    sub->add_option("--max-evaluations", opt->max_evaluations, "tongue simulations at most")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 5000));
-    sub->add_flag("--no-lips", opt->no_lips, "keep the start's lip tube");
-    addToleranceOption(sub, opt->tolerance_mm);
-    addContactOption(sub, opt->contact);
-    sub->add_option("-o,--output", opt->output, "write the fitted [phoneme.V] entry (TOML; default: standard output)");
-    sub->add_option("--report", opt->report,
-                    "fit report CSV: targets, achieved formants, effort, evaluations, tongue contour");
-    sub->add_option("--model", opt->model, "tongue model file")->capture_default_str();
-    sub->add_option("--targets", opt->targets, "phoneme target table with the start (TOML)")->capture_default_str();
-    sub->footer("Cost = Σ ln²(F_i/T_i) + w·Σ F_m/F_max,m over F1–F3 of the posture held 0.35 s after a 0.1 s ramp.");
-    return [opt]() {
-        if (opt->closure) return runClosureFit(*opt);
-        const std::string vowel = synth::fitVowelPhoneme(opt->vowel, opt->f1 != 0 && opt->f2 != 0 && opt->f3 != 0);
-        const scores::TargetTable table = scores::readTargetTable(opt->targets);
-        const scores::PhonemeTarget& from = scores::startEntry(table, vowel, opt->start);
-        const biomech::TongueModel model = biomech::readTongueModel(opt->model);
-        synth::VowelFitSettings s;
-        if (!opt->muscles.empty()) s.muscles = muscleList(opt->muscles, model);
-        s.effort_weight = opt->effort;
-        s.max_evaluations = opt->max_evaluations;
-        s.fit_lips = !opt->no_lips;
-        s.simulation.tolerance_m = 1e-3 * opt->tolerance_mm;
-        if (opt->contact == "curve") s.simulation.forces.contact.surface = biomech::ContactSurface::curve;
-        const std::array<double, 3> t{opt->f1, opt->f2, opt->f3};
-        const bool tty = ::isatty(2);
-        const synth::VowelFit r = synth::fitVowel(t, from, model, s, [&](int n, double cost) {
-            if (tty) std::fprintf(stderr, "\rfit: %d simulations, cost %.5f", n, cost);
-        });
-        if (tty) std::fprintf(stderr, "\n");
-        if (r.formants.size() < 3) throw SimulationError("fit: no candidate gave an open vowel tract");
-        // The whole command in the entry's `source`, so that it reproduces the fit.
-        const std::string entry = synth::vowelFitEntry(vowel, r, synth::vowelFitCommand(vowel, t, s, opt->start));
-        if (!opt->report.empty()) writeTextFileAtomically(opt->report, reportCsv(t, r));
-        if (opt->output.empty())
-            std::fwrite(entry.data(), 1, entry.size(), stdout);
-        else
-            writeTextFileAtomically(opt->output, entry);
-        std::fprintf(stderr, "fit: %.0f/%.0f/%.0f Hz for %.0f/%.0f/%.0f, effort %.3f, %d simulations\n",
-                     r.formants[0].frequency_hz, r.formants[1].frequency_hz, r.formants[2].frequency_hz, t[0], t[1],
-                     t[2], r.effort, r.evaluations);
-        return static_cast<int>(kOk);
-    };
+FitResult fit(const FitRequest& r, Reporter& report, std::shared_ptr<const biomech::TongueModel> given) {
+    validate(fitJob(), r);
+    FitResult res;
+    res.phoneme = fitPhoneme(r);
+    const scores::TargetTable table = scores::readTargetTable(r.targets);
+    const scores::PhonemeTarget& from = startEntry(table, res.phoneme, r.start);
+    res.model =
+        given ? std::move(given) : std::make_shared<const biomech::TongueModel>(biomech::readTongueModel(r.model));
+    if (r.closure)
+        fitClosure(r, table, from, *res.model, report, res);
+    else
+        fitVowel(r, from, *res.model, report, res);
+    if (!r.report.empty()) writeTextFileAtomically(r.report, res.report_csv);
+    if (r.output.empty())
+        report.print(res.entry);
+    else
+        writeTextFileAtomically(r.output, res.entry);
+    report.message(summaryLine(r, res));
+    return res;
 }
 
-}  // namespace glossa::tools
+}  // namespace glossa::jobs

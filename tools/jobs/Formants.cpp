@@ -1,65 +1,89 @@
-// glossa formants IN.wav [-o OUT.csv] [--ceiling HZ] [--step S] [--window S] [--formants N]
-//                        [--format csv|praat]
-// Praat-compatible Burg formant tracking of any sound file libsndfile reads.
-#include <cstdio>
-#include <iostream>
+#include "glossa/jobs/Formants.h"
 
-#include "Commands.h"
+#include <stdexcept>
+
 #include "glossa/AtomicFile.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/FormantTrack_io.h"
-#include "glossa/acoustics/Sound_to_Formant.h"
 #include "glossa/acoustics/Waveform_io.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
-namespace {
-struct FormantsOptions {
-    std::string in, out, format = "csv";
-    acoustics::FormantAnalysis analysis;
-};
-}  // namespace
-
-Runner addFormantsCommand(CLI::App& app) {
-    auto opt = std::make_shared<FormantsOptions>();
-    CLI::App* sub = app.add_subcommand("formants", "Track formants of a recording (Praat's To Formant (burg))");
-    sub->add_option("IN", opt->in, "sound file (WAV, FLAC, AIFF, …; any rate; channel 1 of a stereo file)")->required();
-    sub->add_option("-o,--output", opt->out, "output file (default: standard output)");
-    sub->add_option("--ceiling", opt->analysis.ceiling_hz, "formant ceiling, Hz (5000 male, 5500 female)")
-        ->capture_default_str()
-        ->check(CLI::Range(500.0, 50000.0));
-    sub->add_option("--step", opt->analysis.step_s, "time step, s (0 = window/4)")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
-    sub->add_option("--window", opt->analysis.window_s, "window length, s (Praat's: the Gaussian spans twice this)")
-        ->capture_default_str()
-        ->check(CLI::Range(0.001, 1.0));
-    sub->add_option("--formants", opt->analysis.formants, "number of formants (LPC order = 2 × this; 5.5 allowed)")
-        ->capture_default_str()
-        ->check(CLI::Range(1.0, 20.0));
-    sub->add_option("--format", opt->format, "csv, or praat (a Formant 2 text file Praat opens)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"csv", "praat"}));
-    sub->footer(
-        "CSV: time_s,intensity_db,F1_hz,B1_hz,…,F5_hz,B5_hz; an absent formant is an empty cell.\n"
-        "intensity_db: mean square of the samples in the analysis window, dB re (2e-5)² with the\n"
-        "samples read as pascals (as Praat's Intensity does); empty for a silent frame.\n"
-        "Frame times follow Praat's convention for the same settings.");
-    return [opt]() {
-        using namespace acoustics;
-        const Waveform w = readSoundFile(opt->in);
-        if (w.samples.empty()) throw InputError(opt->in, 0, "the sound file contains no samples");
-        FormantTrack track;
-        try {
-            track = soundToFormants(w, opt->analysis);
-        } catch (const std::invalid_argument& e) { throw InputError(opt->in, 0, e.what()); }
-        const std::string text = opt->format == "praat" ? formatPraatFormant(track) : formatFormantTrackCsv(track);
-        if (opt->out.empty())
-            std::fwrite(text.data(), 1, text.size(), stdout);
-        else
-            writeTextFileAtomically(opt->out, text);
-        return static_cast<int>(kOk);
-    };
+const Job<FormantsRequest>& formantsJob() {
+    using R = FormantsRequest;
+    static const Job<R> job{"formants",
+                            "Track formants of a recording (Praat's To Formant (burg))",
+                            "CSV: time_s,intensity_db,F1_hz,B1_hz,…,F5_hz,B5_hz; an absent formant is an empty cell.\n"
+                            "intensity_db: mean square of the samples in the analysis window, dB re (2e-5)² with the\n"
+                            "samples read as pascals (as Praat's Intensity does); empty for a silent frame.\n"
+                            "Frame times follow Praat's convention for the same settings.",
+                            {
+                                {.names = "IN",
+                                 .field = &R::sound,
+                                 .help = "sound file (WAV, FLAC, AIFF, …; any rate; channel 1 of a stereo file)",
+                                 .flags = kRequired,
+                                 .python = "sound"},
+                                {.names = "-o,--output",
+                                 .field = &R::output,
+                                 .help = "output file (default: standard output)",
+                                 .flags = kOutput},
+                                {.names = "--ceiling",
+                                 .field = &R::ceiling_hz,
+                                 .help = "formant ceiling (5000 male, 5500 female)",
+                                 .unit = "Hz",
+                                 .check = inRange(500, 50000)},
+                                {.names = "--step",
+                                 .field = &R::step_s,
+                                 .help = "time step (0 = window/4)",
+                                 .unit = "s",
+                                 .check = inRange(0, 1)},
+                                {.names = "--window",
+                                 .field = &R::window_s,
+                                 .help = "window length (Praat's: the Gaussian spans twice this)",
+                                 .unit = "s",
+                                 .check = inRange(0.001, 1)},
+                                {.names = "--formants",
+                                 .field = &R::formants,
+                                 .help = "number of formants (LPC order = 2 × this; 5.5 allowed)",
+                                 .check = inRange(1, 20)},
+                                {.names = "--format",
+                                 .field = &R::format,
+                                 .help = "csv, or praat (a Formant 2 text file Praat opens)",
+                                 .check = oneOf({"csv", "praat"})},
+                            }};
+    return job;
 }
 
-}  // namespace glossa::tools
+acoustics::Waveform readSound(const std::string& path) {
+    acoustics::Waveform w = acoustics::readSoundFile(path);
+    if (w.samples.empty()) throw InputError(path, 0, "the sound file contains no samples");
+    return w;
+}
+
+acoustics::FormantTrack formants(const FormantsRequest& r, const acoustics::Waveform& sound, const std::string& name,
+                                 Reporter& report) {
+    validate(formantsJob(), r);
+    acoustics::FormantAnalysis a;
+    a.ceiling_hz = r.ceiling_hz;
+    a.step_s = r.step_s;
+    a.window_s = r.window_s;
+    a.formants = r.formants;
+    acoustics::FormantTrack track;
+    try {
+        track = acoustics::soundToFormants(sound, a, [&](double f) { report.progress("formants", f); });
+    } catch (const std::invalid_argument& e) { throw InputError(name, 0, e.what()); }
+    const std::string text =
+        r.format == "praat" ? acoustics::formatPraatFormant(track) : acoustics::formatFormantTrackCsv(track);
+    if (r.output.empty())
+        report.print(text);
+    else
+        writeTextFileAtomically(r.output, text);
+    return track;
+}
+
+acoustics::FormantTrack formants(const FormantsRequest& r, Reporter& report) {
+    validate(formantsJob(), r);
+    return formants(r, readSound(r.sound), r.sound, report);
+}
+
+}  // namespace glossa::jobs

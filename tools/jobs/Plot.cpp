@@ -1,7 +1,5 @@
-// glossa plot (--wav W [--formants F.csv] [--textgrid T] | --areas A.csv | --motion M.csv |
-//              --compare C1.csv C2.csv --textgrid T1 T2 [--labels L1 L2]) -o OUT.svg [--png OUT.png]
-// Figures of glossa's outputs (or of any recording and EMA-like track), each an SVG with axes,
-// ticks and units, and on request a PNG of it (rsvg-convert, librsvg).
+#include "glossa/jobs/Plot.h"
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,8 +7,8 @@
 #include <fstream>
 #include <memory>
 
-#include "Commands.h"
 #include "Figures.h"
+#include "Rows.h"
 #include "glossa/AtomicFile.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunction_io.h"
@@ -19,15 +17,55 @@
 
 extern char** environ;
 
-namespace glossa::tools {
+namespace glossa::jobs {
+
+const Job<PlotRequest>& plotJob() {
+    using R = PlotRequest;
+    static const Job<R> job{
+        "plot",
+        "Figures (SVG, optionally PNG) of sounds, area functions and motion",
+        "Bad input: FILE:LINE: problem, exit 2, no figure written (nor the PNG).",
+        {
+            {.names = "-o,--output", .field = &R::output, .help = "the figure, SVG", .flags = kOutput | kRequired},
+            {.names = "--png",
+             .field = &R::png,
+             .help = "also this PNG of the figure (rsvg-convert)",
+             .flags = kOutput},
+            {.names = "--wav",
+             .field = &R::wav,
+             .help = "a sound: its spectrogram 0–5 kHz (5-ms Gaussian window, 50 dB)"},
+            {.names = "--formants",
+             .field = &R::formants,
+             .help = "with --wav: a formant CSV ('glossa formants', 'render --formants')"},
+            {.names = "--textgrid",
+             .field = &R::textgrids,
+             .help = "with --wav: the segments below; with --compare: each render's",
+             .python = "textgrid",
+             .min_values = 1,
+             .max_values = 2},
+            {.names = "--areas",
+             .field = &R::areas,
+             .help = "an area-function sequence: time × distance from the glottis, area as colour"},
+            {.names = "--motion",
+             .field = &R::motion,
+             .help = "landmark tracks (time_s,NAME_x_mm,NAME_y_mm,…): paths and speeds"},
+            {.names = "--compare",
+             .field = &R::compare,
+             .help = "two renders' --contours files side by side: walls, contours at the targets, trajectories",
+             .min_values = 2,
+             .max_values = 2},
+            {.names = "--labels",
+             .field = &R::labels,
+             .help = "with --compare: the two panels' titles",
+             .min_values = 2,
+             .max_values = 2},
+            modelRow(&R::model, "with --compare: the tongue model the contours come from"),
+            {.names = "--title", .field = &R::title, .help = "the figure's title (default: the input file)"},
+        }};
+    return job;
+}
 
 namespace {
-
-struct PlotOptions {
-    std::string output, png, wav, formants, areas, motion, title;
-    std::vector<std::string> textgrids, compare, labels;
-    std::string model = biomech::defaultTongueModelPath();
-};
 
 // rsvg-convert -f png -o PNG SVG; throws when it cannot run or fails, with the first line of
 // what it wrote to stderr (read through a pipe, so that the user sees one message).
@@ -59,7 +97,7 @@ void svgToPng(const std::string& svg, const std::string& png) {
     }
 }
 
-std::string figure(const PlotOptions& o) {
+std::string figure(const PlotRequest& o) {
     const int modes = !o.wav.empty() + !o.areas.empty() + !o.motion.empty() + !o.compare.empty();
     if (modes != 1) throw InputError("plot", 0, "give exactly one of --wav, --areas, --motion, --compare");
     if (!o.formants.empty() && o.wav.empty()) throw InputError(o.formants, 0, "--formants goes with --wav");
@@ -73,62 +111,47 @@ std::string figure(const PlotOptions& o) {
         } catch (const std::invalid_argument& e) { throw InputError(o.wav, 0, e.what()); }
         acoustics::FormantTrack track;
         if (!o.formants.empty()) track = acoustics::readFormantTrackCsv(o.formants);
-        const std::vector<Interval> segs =
-            o.textgrids.empty() ? std::vector<Interval>{} : readIntervals(o.textgrids[0]);
-        return spectrogramFigureSvg(sg, o.formants.empty() ? nullptr : &track, segs, title(o.wav));
+        const std::vector<tools::Interval> segs =
+            o.textgrids.empty() ? std::vector<tools::Interval>{} : tools::readIntervals(o.textgrids[0]);
+        return tools::spectrogramFigureSvg(sg, o.formants.empty() ? nullptr : &track, segs, title(o.wav));
     }
-    if (!o.areas.empty()) return areaFigureSvg(acoustics::readAreaFunctionFile(o.areas), title(o.areas));
-    if (!o.motion.empty()) return motionFigureSvg(o.motion, title(o.motion));
+    if (!o.areas.empty()) return tools::areaFigureSvg(acoustics::readAreaFunctionFile(o.areas), title(o.areas));
+    if (!o.motion.empty()) return tools::motionFigureSvg(o.motion, title(o.motion));
+    if (o.compare.size() != 2) throw InputError("--compare", 0, "takes two --contours files");
     if (o.textgrids.size() != 2)
         throw InputError(o.compare[0], 0, "--compare needs each render's TextGrid: --textgrid T1 T2");
     if (!o.labels.empty() && o.labels.size() != 2) throw InputError("--labels", 0, "takes two labels");
     const biomech::TongueModel model = biomech::readTongueModel(o.model);
     const auto surf = biomech::findTongueSurface(model.mesh);
-    const SurfaceMotion a = readSurfaceMotion(o.compare[0], surf, readIntervals(o.textgrids[0]));
-    const SurfaceMotion b = readSurfaceMotion(o.compare[1], surf, readIntervals(o.textgrids[1]));
-    return compareFigureSvg(tractWalls(model), a, o.labels.empty() ? o.compare[0] : o.labels[0], b,
-                            o.labels.empty() ? o.compare[1] : o.labels[1]);
+    const tools::SurfaceMotion a = tools::readSurfaceMotion(o.compare[0], surf, tools::readIntervals(o.textgrids[0]));
+    const tools::SurfaceMotion b = tools::readSurfaceMotion(o.compare[1], surf, tools::readIntervals(o.textgrids[1]));
+    return tools::compareFigureSvg(tools::tractWalls(model), a, o.labels.empty() ? o.compare[0] : o.labels[0], b,
+                                   o.labels.empty() ? o.compare[1] : o.labels[1]);
+}
+
+void writeSvg(const std::string& path, const std::string& svg) {
+    std::ofstream f(path, std::ios::binary);
+    f << svg;
+    if (!f.flush()) throw FileAccessError(path, "write failed");
 }
 
 }  // namespace
 
-Runner addPlotCommand(CLI::App& app) {
-    auto opt = std::make_shared<PlotOptions>();
-    CLI::App* sub = app.add_subcommand("plot", "Figures (SVG, optionally PNG) of sounds, area functions and motion");
-    sub->add_option("-o,--output", opt->output, "the figure, SVG")->required();
-    sub->add_option("--png", opt->png, "also this PNG of the figure (rsvg-convert)");
-    sub->add_option("--wav", opt->wav, "a sound: its spectrogram 0–5 kHz (5-ms Gaussian window, 50 dB)");
-    sub->add_option("--formants", opt->formants, "with --wav: a formant CSV ('glossa formants', 'render --formants')");
-    sub->add_option("--textgrid", opt->textgrids, "with --wav: the segments below; with --compare: each render's")
-        ->expected(1, 2);
-    sub->add_option("--areas", opt->areas,
-                    "an area-function sequence: time × distance from the glottis, area as colour");
-    sub->add_option("--motion", opt->motion, "landmark tracks (time_s,NAME_x_mm,NAME_y_mm,…): paths and speeds");
-    sub->add_option("--compare", opt->compare,
-                    "two renders' --contours files side by side: walls, contours at the targets, trajectories")
-        ->expected(2);
-    sub->add_option("--labels", opt->labels, "with --compare: the two panels' titles")->expected(2);
-    sub->add_option("--model", opt->model, "with --compare: the tongue model the contours come from")
-        ->capture_default_str();
-    sub->add_option("--title", opt->title, "the figure's title (default: the input file)");
-    sub->footer("Bad input: FILE:LINE: problem, exit 2, no figure written (nor the PNG).");
-    return [opt]() {
-        const std::string svg = figure(*opt);
-        AtomicFile out(opt->output);
-        {
-            std::ofstream f(out.temporaryPath(), std::ios::binary);
-            f << svg;
-            if (!f.flush()) throw FileAccessError(opt->output, "write failed");
-        }
-        std::unique_ptr<AtomicFile> png;
-        if (!opt->png.empty()) {
-            png = std::make_unique<AtomicFile>(opt->png);
-            svgToPng(out.temporaryPath(), png->temporaryPath());
-        }
-        out.commit();
-        if (png) png->commit();
-        return static_cast<int>(kOk);
-    };
+std::string plot(const PlotRequest& r) {
+    validate(plotJob(), r);
+    const std::string svg = figure(r);
+    if (r.output.empty() && r.png.empty()) return svg;
+    // The SVG first (a temporary file: rsvg-convert reads it), then the PNG; both appear together.
+    AtomicFile out(r.output.empty() ? r.png + ".svg" : r.output);
+    writeSvg(out.temporaryPath(), svg);
+    std::unique_ptr<AtomicFile> png;
+    if (!r.png.empty()) {
+        png = std::make_unique<AtomicFile>(r.png);
+        svgToPng(out.temporaryPath(), png->temporaryPath());
+    }
+    if (!r.output.empty()) out.commit();
+    if (png) png->commit();
+    return svg;
 }
 
-}  // namespace glossa::tools
+}  // namespace glossa::jobs

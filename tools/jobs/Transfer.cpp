@@ -1,65 +1,81 @@
-// glossa transfer AREAS.csv [--lossless] [--spectrum OUT.csv]
-// Prints F1–F5 with bandwidths (poles of U_lips/U_glottis) as CSV on stdout.
-#include <cstdio>
-#include <iostream>
+#include "glossa/jobs/Transfer.h"
 
-#include "Commands.h"
+#include <cstdio>
+
 #include "glossa/AtomicFile.h"
 #include "glossa/acoustics/AreaFunction_io.h"
-#include "glossa/acoustics/AreaFunction_to_Formants.h"
 #include "glossa/acoustics/AreaFunction_to_TransferFunction.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
-namespace {
-struct TransferOptions {
-    std::string areas, spectrum;
-    bool lossless = false;
-    double fmax_hz = 8000, df_hz = 5;
-};
-}  // namespace
-
-Runner addTransferCommand(CLI::App& app) {
-    auto opt = std::make_shared<TransferOptions>();
-    CLI::App* sub = app.add_subcommand("transfer", "Exact formants (F1–F5, bandwidths) of an area function");
-    sub->add_option("AREAS", opt->areas, "area function CSV: length_cm,area_cm2, glottis first")->required();
-    sub->add_flag("--lossless", opt->lossless, "hard walls, no losses, ideal open end (p = 0 at the lips)");
-    sub->add_option("--spectrum", opt->spectrum, "write |U_lips/U_glottis| as CSV frequency_hz,magnitude_db");
-    sub->add_option("--fmax", opt->fmax_hz, "highest frequency of --spectrum, Hz")
-        ->capture_default_str()
-        ->check(CLI::Range(10.0, 100000.0));
-    sub->add_option("--df", opt->df_hz, "frequency step of --spectrum, Hz")
-        ->capture_default_str()
-        ->check(CLI::Range(0.01, 1000.0));
-    sub->footer(
-        "Output (stdout): formant,frequency_hz,bandwidth_hz for formants 1..5; an empty cell\n"
-        "where no formant lies below 7 kHz. Physics: docs/acoustics.md.");
-    return [opt]() {
-        using namespace acoustics;
-        const AreaFunction af = readAreaFunction(opt->areas);
-        const TractAcoustics ac = opt->lossless ? TractAcoustics::lossless() : TractAcoustics{};
-        const std::vector<Formant> fm = areaFunctionFormants(af, ac);
-        if (!opt->spectrum.empty()) {
-            std::vector<double> f;
-            for (double x = 0; x <= opt->fmax_hz + 1e-9; x += opt->df_hz) f.push_back(x);
-            const std::vector<double> db = transferMagnitude_db(af, ac, f);
-            std::string text = "frequency_hz,magnitude_db\n";
-            char buf[64];
-            for (size_t i = 0; i < f.size(); ++i) {
-                std::snprintf(buf, sizeof buf, "%.3f,%.4f\n", f[i], db[i]);
-                text += buf;
-            }
-            writeTextFileAtomically(opt->spectrum, text);
-        }
-        std::printf("formant,frequency_hz,bandwidth_hz\n");
-        for (int i = 0; i < 5; ++i) {
-            if (i < static_cast<int>(fm.size()))
-                std::printf("%d,%.2f,%.2f\n", i + 1, fm[i].frequency_hz, fm[i].bandwidth_hz);
-            else
-                std::printf("%d,,\n", i + 1);
-        }
-        return static_cast<int>(kOk);
-    };
+const Job<TransferRequest>& transferJob() {
+    using R = TransferRequest;
+    static const Job<R> job{"transfer",
+                            "Exact formants (F1–F5, bandwidths) of an area function",
+                            "Output (stdout): formant,frequency_hz,bandwidth_hz for formants 1..5; an empty cell\n"
+                            "where no formant lies below 7 kHz. Physics: docs/acoustics.md.",
+                            {
+                                {.names = "AREAS",
+                                 .field = &R::areas,
+                                 .help = "area function CSV: length_cm,area_cm2, glottis first",
+                                 .flags = kRequired},
+                                {.names = "--lossless",
+                                 .field = &R::lossless,
+                                 .help = "hard walls, no losses, ideal open end (p = 0 at the lips)"},
+                                {.names = "--spectrum",
+                                 .field = &R::spectrum,
+                                 .help = "write |U_lips/U_glottis| as CSV frequency_hz,magnitude_db",
+                                 .flags = kOutput},
+                                {.names = "--fmax",
+                                 .field = &R::fmax_hz,
+                                 .help = "highest frequency of --spectrum",
+                                 .unit = "Hz",
+                                 .check = inRange(10, 100000)},
+                                {.names = "--df",
+                                 .field = &R::df_hz,
+                                 .help = "frequency step of --spectrum",
+                                 .unit = "Hz",
+                                 .check = inRange(0.01, 1000)},
+                            }};
+    return job;
 }
 
-}  // namespace glossa::tools
+TransferResult transfer(const TransferRequest& r, const acoustics::AreaFunction& af) {
+    using namespace acoustics;
+    validate(transferJob(), r);
+    const TractAcoustics ac = r.lossless ? TractAcoustics::lossless() : TractAcoustics{};
+    FormantSearch search;
+    search.max_formants = r.max_formants;
+    TransferResult res;
+    res.formants = areaFunctionFormants(af, ac, search);
+    if (!r.spectrum.empty()) {
+        std::vector<double> f;
+        for (double x = 0; x <= r.fmax_hz + 1e-9; x += r.df_hz) f.push_back(x);
+        const std::vector<double> db = transferMagnitude_db(af, ac, f);
+        std::string text = "frequency_hz,magnitude_db\n";
+        char buf[64];
+        for (size_t i = 0; i < f.size(); ++i) {
+            std::snprintf(buf, sizeof buf, "%.3f,%.4f\n", f[i], db[i]);
+            text += buf;
+        }
+        writeTextFileAtomically(r.spectrum, text);
+    }
+    res.csv = "formant,frequency_hz,bandwidth_hz\n";
+    char row[96];
+    for (int i = 0; i < r.max_formants; ++i) {
+        if (i < static_cast<int>(res.formants.size()))
+            std::snprintf(row, sizeof row, "%d,%.2f,%.2f\n", i + 1, res.formants[i].frequency_hz,
+                          res.formants[i].bandwidth_hz);
+        else
+            std::snprintf(row, sizeof row, "%d,,\n", i + 1);
+        res.csv += row;
+    }
+    return res;
+}
+
+TransferResult transfer(const TransferRequest& r) {
+    validate(transferJob(), r);
+    return transfer(r, acoustics::readAreaFunction(r.areas));
+}
+
+}  // namespace glossa::jobs

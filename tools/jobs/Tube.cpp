@@ -1,86 +1,107 @@
-// glossa tube AREAS.csv -o OUT.wav [--f0 HZ] [--duration S] [--fs HZ]
-// Kelly–Lochbaum audio of a static area function, or of a sequence (then the duration is the
-// sequence's, from its first to its last frame).
-#include <cmath>
-#include <iostream>
+#include "glossa/jobs/Tube.h"
 
-#include "Commands.h"
-#include "glossa/DurationLimit.h"
+#include <cmath>
+#include <sstream>
+
+#include "Rows.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/acoustics/AreaFunction_io.h"
 #include "glossa/acoustics/Waveform_io.h"
 
-namespace glossa::tools {
+namespace glossa::jobs {
 
-namespace {
-struct TubeOptions {
-    std::string areas, out;
-    double f0_hz = 90, duration_s = 1.0, fs_hz = 44100, rd = 0.45, full_scale_pa = 0, peak_dbfs = -1;
-    bool lossless = false, impulse = false, no_noise = false, float_wav = false;
-    uint64_t seed = 1;
-};
-}  // namespace
-
-Runner addTubeCommand(CLI::App& app) {
-    auto opt = std::make_shared<TubeOptions>();
-    CLI::App* sub = app.add_subcommand("tube", "Render the sound of an area function (Kelly–Lochbaum waveguide)");
-    sub->add_option("AREAS", opt->areas,
-                    "area function CSV (length_cm,area_cm2) or sequence (time_s,length_cm,area_cm2)")
-        ->required();
-    sub->add_option("-o,--output", opt->out, "output WAV (mono)")->required();
-    sub->add_option("--f0", opt->f0_hz, "fundamental frequency, Hz")
-        ->capture_default_str()
-        ->check(CLI::Range(20.0, 1000.0));
-    sub->add_option("--duration", opt->duration_s, "duration of a static shape, s")
-        ->capture_default_str()
-        ->check(CLI::Range(0.001, 600.0));
-    sub->add_option("--fs", opt->fs_hz, "output sample rate, Hz")
-        ->capture_default_str()
-        ->check(CLI::Range(8000.0, 384000.0));
-    sub->add_option("--rd", opt->rd, "LF glottal shape Rd (0.3 pressed … 2.7 breathy)")
-        ->capture_default_str()
-        ->check(CLI::Range(0.3, 2.7));
-    sub->add_option("--seed", opt->seed, "seed of the noise sources (jitter, aspiration, frication)")
-        ->capture_default_str();
-    sub->add_flag("--lossless", opt->lossless, "hard walls, no losses, ideal open end, closed glottis");
-    sub->add_flag("--impulse", opt->impulse, "excite with one flow impulse instead of the voice (impulse response)");
-    sub->add_flag("--no-noise", opt->no_noise, "no jitter, shimmer, aspiration, frication or bursts");
-    sub->add_option("--peak-dbfs", opt->peak_dbfs, "peak level the file is normalised to, dBFS")
-        ->capture_default_str()
-        ->check(CLI::Range(-60.0, 0.0));
-    sub->add_option("--full-scale-pa", opt->full_scale_pa,
-                    "calibrated output: full scale = this pressure at 1 m, Pa (scaled down, never clipped, if louder)");
-    sub->add_flag("--float", opt->float_wav, "32-bit float WAV instead of 16-bit PCM");
-    sub->footer(
+const Job<TubeRequest>& tubeJob() {
+    using R = TubeRequest;
+    static const Job<R> job{
+        "tube",
+        "Render the sound of an area function (Kelly–Lochbaum waveguide)",
         "The sound is the radiated pressure at 1 m (Pa), normalised to --peak-dbfs unless\n"
-        "--full-scale-pa is given. Physics and scaling: docs/acoustics.md.");
-    return [opt]() {
-        using namespace acoustics;
-        const AreaFunctionSequence seq = readAreaFunctionFile(opt->areas);
-        RenderSettings rs;
-        rs.sample_rate_hz = opt->fs_hz;
-        if (opt->lossless) rs.acoustics = TractAcoustics::lossless();
-        rs.voice.rd = opt->rd;
-        rs.voice.impulse = opt->impulse;
-        rs.noise.seed = opt->seed;
-        if (opt->no_noise || opt->impulse) {
-            rs.voice.jitter = rs.voice.shimmer = rs.voice.aspiration_flow_m3_s = 0;
-            rs.noise.frication = rs.noise.bursts = false;
-        }
-        const double start = seq.startTime_s();
-        const double end = seq.frames.size() > 1 ? seq.endTime_s() : start + opt->duration_s;
-        requireDuration(opt->areas, 0, end - start, kDefaultMaxDuration_s, "the sequence", "--max-duration");
-        const Waveform w = renderSound(seq, SourceControls::constant(opt->f0_hz), start, end, rs);
-        WavScaling scaling;
-        scaling.peak_dbfs = opt->peak_dbfs;
-        scaling.full_scale_pa = opt->full_scale_pa;
-        const double factor =
-            writeWav(opt->out, w, scaling, opt->float_wav ? SampleFormat::float32 : SampleFormat::pcm16);
-        if (opt->full_scale_pa > 0 && factor < 1 / opt->full_scale_pa)
-            std::cerr << "tube: the sound exceeds " << opt->full_scale_pa << " Pa; scaled down by "
-                      << 20 * std::log10(factor * opt->full_scale_pa) << " dB to avoid clipping\n";
-        return static_cast<int>(kOk);
-    };
+        "--full-scale-pa is given. Physics and scaling: docs/acoustics.md.",
+        {
+            {.names = "AREAS",
+             .field = &R::areas,
+             .help = "area function CSV (length_cm,area_cm2) or sequence (time_s,length_cm,area_cm2)",
+             .flags = kRequired},
+            {.names = "-o,--output", .field = &R::output, .help = "output WAV (mono)", .flags = kOutput | kRequired},
+            {.names = "--f0",
+             .field = &R::f0_hz,
+             .help = "fundamental frequency",
+             .unit = "Hz",
+             .check = inRange(20, 1000)},
+            {.names = "--duration",
+             .field = &R::duration_s,
+             .help = "duration of a static shape",
+             .unit = "s",
+             .check = inRange(0.001, 600)},
+            {.names = "--fs",
+             .field = &R::fs_hz,
+             .help = "output sample rate",
+             .unit = "Hz",
+             .check = inRange(8000, 384000)},
+            {.names = "--rd",
+             .field = &R::rd,
+             .help = "LF glottal shape Rd (0.3 pressed … 2.7 breathy)",
+             .check = inRange(0.3, 2.7)},
+            {.names = "--seed", .field = &R::seed, .help = "seed of the noise sources (jitter, aspiration, frication)"},
+            {.names = "--lossless",
+             .field = &R::lossless,
+             .help = "hard walls, no losses, ideal open end, closed glottis"},
+            {.names = "--impulse",
+             .field = &R::impulse,
+             .help = "excite with one flow impulse instead of the voice (impulse response)"},
+            noNoiseRow(&R::no_noise),
+            {.names = "--peak-dbfs",
+             .field = &R::peak_dbfs,
+             .help = "peak level the file is normalised to",
+             .unit = "dBFS",
+             .check = inRange(-60, 0)},
+            {.names = "--full-scale-pa",
+             .field = &R::full_scale_pa,
+             .help = "calibrated output: full scale = this pressure at 1 m (scaled down, never clipped, if louder; 0: "
+                     "--peak-dbfs)",
+             .unit = "Pa"},
+            {.names = "--float",
+             .field = &R::float_wav,
+             .help = "32-bit float WAV instead of 16-bit PCM",
+             .python = "float32"},
+            maxDurationRow(&R::max_duration_s, "a longer sound is refused before any work"),
+        }};
+    return job;
 }
 
-}  // namespace glossa::tools
+acoustics::Waveform tube(const TubeRequest& r, const acoustics::AreaFunctionSequence& seq, const std::string& name,
+                         Reporter& report) {
+    using namespace acoustics;
+    validate(tubeJob(), r);
+    RenderSettings rs;
+    rs.sample_rate_hz = r.fs_hz;
+    if (r.lossless) rs.acoustics = TractAcoustics::lossless();
+    rs.voice.rd = r.rd;
+    rs.voice.impulse = r.impulse;
+    rs.noise.seed = r.seed;
+    if (r.no_noise || r.impulse) removeNoise(rs);
+    const double start = seq.startTime_s();
+    const double end = seq.frames.size() > 1 ? seq.endTime_s() : start + r.duration_s;
+    requireDuration(name, 0, end - start, r.max_duration_s, "the sequence", kMaxDurationOption);
+    const Waveform w = renderSound(seq, SourceControls::constant(r.f0_hz), start, end, rs,
+                                   [&](double f) { report.progress("sound", f); });
+    if (r.output.empty()) return w;
+    WavScaling scaling;
+    scaling.peak_dbfs = r.peak_dbfs;
+    scaling.full_scale_pa = r.full_scale_pa;
+    const double factor = writeWav(r.output, w, scaling, r.float_wav ? SampleFormat::float32 : SampleFormat::pcm16);
+    if (r.full_scale_pa > 0 && factor < 1 / r.full_scale_pa) {
+        std::ostringstream m;
+        m << "tube: the sound exceeds " << r.full_scale_pa << " Pa; scaled down by "
+          << 20 * std::log10(factor * r.full_scale_pa) << " dB to avoid clipping";
+        report.message(m.str());
+    }
+    return w;
+}
+
+acoustics::Waveform tube(const TubeRequest& r, Reporter& report) {
+    validate(tubeJob(), r);
+    return tube(r, acoustics::readAreaFunctionFile(r.areas), r.areas, report);
+}
+
+}  // namespace glossa::jobs

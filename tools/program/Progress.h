@@ -1,6 +1,6 @@
 // Progress of a long computation on stderr. On a terminal one line redrawn in place; otherwise
 // (a log, a batch job, a cluster) one plain line every `interval_s` of wall time, so that a
-// long render is never silent and a short one prints nothing.
+// long run is never silent and a short one prints nothing.
 #pragma once
 #include <chrono>
 #include <string>
@@ -16,7 +16,9 @@ public:
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;
 
-    void update(const char* stage, double fraction);
+    void update(const char* stage, double fraction, const std::string& detail = "");
+    // Clears the terminal line, so that a message can be printed (the next update redraws it).
+    void clear();
 
 private:
     std::string command_;

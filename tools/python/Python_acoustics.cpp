@@ -2,12 +2,13 @@
 // transfer and spectrum (`glossa transfer`).
 #include <cmath>
 
-#include "Python_common.h"
+#include "Python_jobs.h"
 #include "glossa/CsvTable.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunction_io.h"
 #include "glossa/acoustics/AreaFunction_to_Formants.h"
 #include "glossa/acoustics/AreaFunction_to_TransferFunction.h"
+#include "glossa/jobs/Transfer.h"
 
 namespace glossa::python {
 
@@ -58,6 +59,7 @@ AreaFunctionSequence sequenceOfRows(const Doubles& a, const std::string& name) {
 // Exact formants of one shape, as arrays.
 struct Formants {
     std::vector<double> f, b;
+    std::string csv;  // `glossa transfer`'s output
 };
 
 }  // namespace
@@ -146,32 +148,37 @@ void bindAcoustics(py::module_& m) {
     py::class_<Formants>(m, "Formants", "Exact formants of an area function: .f and .b (Hz), increasing frequency.")
         .def_property_readonly("f", [](py::object self) { return view(self.cast<Formants&>().f, self); })
         .def_property_readonly("b", [](py::object self) { return view(self.cast<Formants&>().b, self); })
+        .def(
+            "csv", [](const Formants& x) { return x.csv; },
+            "formant,frequency_hz,bandwidth_hz, one row per formant asked for, as `glossa transfer` prints it")
         .def("__len__", [](const Formants& x) { return x.f.size(); })
         .def("__repr__", [](const Formants& x) {
             std::string s = "glossa.Formants(f=[";
             for (size_t i = 0; i < x.f.size(); ++i) s += (i ? ", " : "") + std::to_string(std::lround(x.f[i]));
             return s + "] Hz)";
         });
-    m.def(
-        "transfer",
-        [](py::object areas, bool lossless, int max_formants) {
+    defineJob(
+        m, jobs::describe(jobs::transferJob()), {"areas", "lossless", "max_formants"}, {{"max_formants", py::int_(5)}},
+        [](py::dict a) -> py::object {
+            jobs::TransferRequest r = requestOf(jobs::transferJob(), a, {"areas"});
+            r.max_formants = a["max_formants"].cast<int>();
+            const py::handle areas = a["areas"];
+            r.areas = pathOf(areas);
             const AreaFunction af = areaFunctionOf(areas, "areas");
-            FormantSearch search;
-            search.max_formants = max_formants;
-            const TractAcoustics ac = lossless ? TractAcoustics::lossless() : TractAcoustics{};
-            const std::vector<Formant> fm = withoutGil([&] { return areaFunctionFormants(af, ac, search); });
+            const jobs::TransferResult res = withoutGil([&] { return jobs::transfer(r, af); });
             Formants out;
-            for (const Formant& x : fm) {
+            for (const Formant& x : res.formants) {
                 out.f.push_back(x.frequency_hz);
                 out.b.push_back(x.bandwidth_hz);
             }
-            return out;
+            out.csv = res.csv;
+            return py::cast(std::move(out));
         },
-        py::arg("areas"), py::arg("lossless") = false, py::arg("max_formants") = 5,
         "Exact formants and bandwidths (Hz) of an area function: the complex poles of U_lips/U_glottis with\n"
         "viscous, thermal and wall losses, lip radiation and glottal resistance (lossless=True: the hard-walled\n"
         "tube, p = 0 at the lips); `glossa transfer`. areas: a glossa.AreaFunction, a CSV path, or rows\n"
-        "(length_cm, area_cm2), glottis first. Returns glossa.Formants (.f, .b; only the formants below 7 kHz).");
+        "(length_cm, area_cm2), glottis first. spectrum=PATH also writes |U_lips/U_glottis| (fmax, df in Hz).\n"
+        "Returns glossa.Formants (.f, .b; only the formants below 7 kHz; .csv() as the program prints it).");
     m.def(
         "spectrum",
         [](py::object areas, const Doubles& frequency_hz, bool lossless) {

@@ -51,13 +51,6 @@ struct PythonProgress {
     }
 };
 
-// The command line's ranges of an option (CLI11 checks them there), a ValueError here.
-inline void requireRange(const char* what, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi))
-        throw py::value_error(std::string(what) + ": " + std::to_string(v) + " not in [" + std::to_string(lo) + " - " +
-                              std::to_string(hi) + "]");
-}
-
 // A numpy view of a vector owned by `owner` (no copy; the array keeps the owner alive).
 inline py::array_t<double> view(const std::vector<double>& v, py::handle owner) {
     return py::array_t<double>({static_cast<py::ssize_t>(v.size())}, {static_cast<py::ssize_t>(sizeof(double))},

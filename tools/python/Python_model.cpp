@@ -1,6 +1,7 @@
 // glossa.model and glossa.TongueModel (`glossa model`): the tongue model's geometry at rest, mm.
-#include "Python_common.h"
+#include "Python_jobs.h"
 #include "glossa/biomech/TongueSurface.h"
+#include "glossa/jobs/Model.h"
 
 namespace glossa::python {
 
@@ -30,10 +31,11 @@ py::dict walls_mm(const std::vector<biomech::Wall>& walls) {
 void bindModel(py::module_& m) {
     using biomech::TongueModel;
     py::class_<TongueModel, std::shared_ptr<TongueModel>>(
-        m, "TongueModel",
+        m, "TongueModel", py::dynamic_attr(),
         "The 2D tongue model at rest (mm): .nodes_mm, .quads (node indices), .muscles, .max_force_n,\n"
         ".fibers_mm (each muscle's macrofibres), .walls_mm (contact surfaces), .outlines_mm, .landmarks_mm,\n"
-        ".fixed_nodes, .hyoid_nodes, .surface (contour node indices root -> tip), .surface_landmarks.")
+        ".fixed_nodes, .hyoid_nodes, .surface (contour node indices root -> tip), .surface_landmarks; from\n"
+        "glossa.model() also .summary (what `glossa model` prints) and .modes (with modes=True).")
         .def_property_readonly("nodes_mm", [](const TongueModel& t) { return polyline_mm(t.mesh.nodes_m); })
         .def_property_readonly("quads", [](const TongueModel& t) { return t.mesh.quads; })
         .def_property_readonly("thickness_mm", [](const TongueModel& t) { return t.mesh.thickness_m * kMm; })
@@ -83,9 +85,31 @@ void bindModel(py::module_& m) {
                 d[biomech::TongueSurface::kLandmarkNames[i]] = s.landmarks[i];
             return d;
         });
-    m.def(
-        "model", [](py::object path) { return modelOf(path); }, py::arg("path") = py::none(),
-        "The tongue model (glossa's own, or a model file); its geometry at rest (`glossa model`).");
+    defineJob(
+        m, jobs::describe(jobs::modelJob()), {"path"}, {{"progress", py::none()}},
+        [](py::dict a) -> py::object {
+            const jobs::ModelRequest r = requestOf(jobs::modelJob(), a);
+            PythonReporter report(a["progress"]);
+            const jobs::ModelResult res = withoutGil([&] { return jobs::model(r, report); });
+            py::object out = py::cast(std::const_pointer_cast<TongueModel>(res.model));
+            out.attr("summary") = res.summary;
+            py::object modes = py::none();
+            if (r.modes) {
+                std::vector<double> f, zeta;
+                for (const auto& mode : res.modes) {
+                    f.push_back(mode.frequency_hz);
+                    zeta.push_back(mode.damping_ratio);
+                }
+                modes = record(py::dict(py::arg("frequency_hz") = copyOf(f), py::arg("damping_ratio") = copyOf(zeta),
+                                        py::arg("csv") = res.modes_csv));
+            }
+            out.attr("modes") = modes;
+            return out;
+        },
+        "The tongue model (glossa's own, or the file `path`), its geometry at rest; `glossa model`. With\n"
+        "modes=True also the linearised tongue's modes at the held posture of `posture` (.modes:\n"
+        "frequency_hz, damping_ratio arrays and the program's csv); svg= and output= write the drawing and\n"
+        "the modes' CSV.");
 }
 
 }  // namespace glossa::python

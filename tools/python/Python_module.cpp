@@ -3,7 +3,7 @@
 // other bad input (FILE:LINE: problem) a ValueError, a failed simulation glossa.SimulationError.
 #include <pybind11/pybind11.h>
 
-#include "Python_common.h"
+#include "Python_jobs.h"
 #include "glossa/InputError.h"
 
 namespace glossa::python {
@@ -63,4 +63,5 @@ PYBIND11_MODULE(glossa, m) {
     gp::bindModel(m);
     gp::bindRender(m);
     gp::bindFit(m);
+    gp::bindJobs(m);
 }

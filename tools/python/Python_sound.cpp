@@ -3,13 +3,14 @@
 #include <cmath>
 #include <limits>
 
-#include "Python_common.h"
-#include "glossa/DurationLimit.h"
+#include "Python_jobs.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/acoustics/FormantTrack_io.h"
 #include "glossa/acoustics/Sound_to_Formant.h"
 #include "glossa/acoustics/Waveform_io.h"
+#include "glossa/jobs/Formants.h"
+#include "glossa/jobs/Tube.h"
 
 namespace glossa::python {
 
@@ -34,11 +35,7 @@ Waveform soundOf(py::handle sound, py::handle fs, std::string& name) {
         name = "sound";
         return sound.cast<Waveform>();
     }
-    if (name = pathOf(sound); !name.empty()) {
-        Waveform w = readSoundFile(name);
-        if (w.samples.empty()) throw InputError(name, 0, "the sound file contains no samples");
-        return w;
-    }
+    if (name = pathOf(sound); !name.empty()) return jobs::readSound(name);
     name = "samples";
     if (fs.is_none()) throw py::type_error("formants: samples given as an array need their rate, fs=HZ");
     const Doubles a = py::cast<Doubles>(sound);
@@ -56,45 +53,23 @@ py::array_t<double> formantMatrix(const FormantTrack& t, double Formant::*field)
     return out;
 }
 
-Waveform tube(py::object areas, double f0_hz, double duration_s, double fs_hz, double rd, uint64_t seed, bool no_noise,
-              bool lossless, bool impulse) {
-    requireRange("f0", f0_hz, 20, 1000);
-    requireRange("duration", duration_s, 0.001, 600);
-    requireRange("rd", rd, 0.3, 2.7);
+// glossa.tube: the job on an AreaFunction, an AreaFunctionSequence, a path or rows.
+py::object tube(py::dict a) {
+    jobs::TubeRequest r = requestOf(jobs::tubeJob(), a, {"areas"});
+    const py::handle areas = a["areas"];
+    r.areas = pathOf(areas);
     const AreaFunctionSequence seq = areaSequenceOf(areas, "areas");
-    RenderSettings rs;
-    rs.sample_rate_hz = fs_hz;
-    if (lossless) rs.acoustics = TractAcoustics::lossless();
-    rs.voice.rd = rd;
-    rs.voice.impulse = impulse;
-    rs.noise.seed = seed;
-    if (no_noise || impulse) {
-        rs.voice.jitter = rs.voice.shimmer = rs.voice.aspiration_flow_m3_s = 0;
-        rs.noise.frication = rs.noise.bursts = false;
-    }
-    const double start = seq.startTime_s();
-    const double end = seq.frames.size() > 1 ? seq.endTime_s() : start + duration_s;
-    requireDuration(pathOf(areas).empty() ? "areas" : pathOf(areas), 0, end - start, kDefaultMaxDuration_s,
-                    "the sequence", "--max-duration");
-    const PythonProgress report{py::none()};
-    return withoutGil([&] {
-        return renderSound(seq, SourceControls::constant(f0_hz), start, end, rs, [&](double f) { report("sound", f); });
-    });
+    PythonReporter report(a["progress"]);
+    return py::cast(withoutGil([&] { return jobs::tube(r, seq, r.areas.empty() ? "areas" : r.areas, report); }));
 }
 
-FormantTrack formants(py::object sound, py::object fs, double ceiling_hz, double step_s, double window_s,
-                      double formants, py::object progress) {
+// glossa.formants: the job on samples with their rate, a glossa.Sound or a sound file's path.
+py::object formants(py::dict a) {
+    jobs::FormantsRequest r = requestOf(jobs::formantsJob(), a, {"sound"});
     std::string name;
-    const Waveform w = soundOf(sound, fs, name);
-    FormantAnalysis a;
-    a.ceiling_hz = ceiling_hz;
-    a.step_s = step_s;
-    a.window_s = window_s;
-    a.formants = formants;
-    try {
-        const PythonProgress report{progress};
-        return withoutGil([&] { return soundToFormants(w, a, [&](double f) { report("formants", f); }); });
-    } catch (const std::invalid_argument& e) { throw InputError(name, 0, e.what()); }
+    const Waveform w = soundOf(a["sound"], a["fs"], name);
+    PythonReporter report(a["progress"]);
+    return py::cast(withoutGil([&] { return jobs::formants(r, w, name, report); }));
 }
 
 void bindFormantTrack(py::module_& m) {
@@ -163,19 +138,20 @@ void bindSound(py::module_& m) {
         });
     m.def("read_sound", &readSoundFile, py::arg("path"),
           "Reads any file libsndfile reads (WAV, FLAC, AIFF, …; channel 1), samples in [-1, 1].");
-    m.def("tube", &tube, py::arg("areas"), py::arg("f0") = 90.0, py::arg("duration") = 1.0, py::arg("fs") = 44100.0,
-          py::arg("rd") = 0.45, py::arg("seed") = 1, py::arg("no_noise") = false, py::arg("lossless") = false,
-          py::arg("impulse") = false,
-          "The Kelly-Lochbaum sound of an area function or a sequence (then the sequence's own duration), as\n"
-          "`glossa tube`: a glossa.Sound, radiated pressure in Pa at 1 m. areas: AreaFunction,\n"
-          "AreaFunctionSequence, a CSV path, or rows (length_cm, area_cm2) / (time_s, length_cm, area_cm2).");
+    defineJob(m, jobs::describe(jobs::tubeJob()),
+              {"areas", "f0", "duration", "fs", "rd", "seed", "no_noise", "lossless", "impulse"},
+              {{"progress", py::none()}}, tube,
+              "The Kelly-Lochbaum sound of an area function or a sequence (then the sequence's own duration), as\n"
+              "`glossa tube`: a glossa.Sound, radiated pressure in Pa at 1 m (written to output= when named).\n"
+              "areas: AreaFunction, AreaFunctionSequence, a CSV path, or rows (length_cm, area_cm2) / (time_s,\n"
+              "length_cm, area_cm2). progress(stage, fraction): called every 10 ms of sound.");
     bindFormantTrack(m);
-    m.def("formants", &formants, py::arg("sound"), py::arg("fs") = py::none(), py::arg("ceiling") = 5000.0,
-          py::arg("step") = 0.005, py::arg("window") = 0.025, py::arg("formants") = 5.0,
-          py::arg("progress") = py::none(),
-          "Praat-compatible formant tracking (To Formant (burg)) of a 1-D array of samples at fs Hz, a\n"
-          "glossa.Sound or a sound file's path; `glossa formants`. progress(stage, fraction): called every 100\n"
-          "frames. Returns a glossa.FormantTrack.");
+    defineJob(m, jobs::describe(jobs::formantsJob()),
+              {"sound", "fs", "ceiling", "step", "window", "formants", "progress"},
+              {{"fs", py::none()}, {"progress", py::none()}}, formants,
+              "Praat-compatible formant tracking (To Formant (burg)) of a 1-D array of samples at fs Hz, a\n"
+              "glossa.Sound or a sound file's path; `glossa formants` (output=PATH also writes the track in\n"
+              "`format`). progress(stage, fraction): called every 100 frames. Returns a glossa.FormantTrack.");
 }
 
 }  // namespace glossa::python

@@ -50,10 +50,6 @@ TargetTable parseTargetTable(const std::string& text, const std::string& name);
 // 1 ms: what `glossa fit` writes, and what parseTargetTable reads back to the same target.
 std::string formatTargetEntry(const std::string& phoneme, const PhonemeTarget& target);
 
-// The entry a fit starts from (`glossa fit --start`): `start` in any spelling, or the phoneme's
-// own when `start` is empty; an InputError naming the table when it has none.
-const PhonemeTarget& startEntry(const TargetTable& table, const std::string& phoneme, const std::string& start);
-
 // Every phoneme of the score has a target in the table, else an InputError at the score's
 // FILE:LINE naming the table.
 void requireTargets(const Score& score, const TargetTable& table);

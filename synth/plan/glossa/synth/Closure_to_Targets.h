@@ -56,11 +56,9 @@ struct ClosureFit {
 ClosureFit fitClosure(const scores::PhonemeTarget& start, const biomech::TongueModel& model,
                       const ClosureFitSettings& settings, const std::function<void(int, double)>& progress = {});
 
-// The `glossa fit STOP --closure` command line of these settings (defaults left out), and the
-// stop's target-table entry (TOML): the fitted λ with the lips, glottis and aspiration of
-// `stop_start` (the start entry, or /k/'s when the fit started from a vowel), its `source` that
-// command and the closure it achieved.
-std::string closureFitCommand(const std::string& stop, const ClosureFitSettings& settings, const std::string& start);
+// The stop's target-table entry (TOML): the fitted λ with the lips, glottis and aspiration of
+// `stop_start` (the start entry, or /k/'s when the fit started from a vowel), its `source` the
+// command that made it (given by the caller, as for the vowels) and the closure it achieved.
 std::string closureFitEntry(const std::string& stop, const ClosureFit& fit, const scores::PhonemeTarget& stop_start,
                             const std::string& command);
 

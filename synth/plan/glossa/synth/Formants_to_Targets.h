@@ -43,18 +43,9 @@ VowelFit fitVowel(const std::array<double, 3>& target_hz, const scores::PhonemeT
                   const biomech::TongueModel& model, const VowelFitSettings& settings,
                   const std::function<void(int, double)>& progress = {});
 
-// What a fit is given, checked as `glossa fit` checks it (InputError "VOWEL:0: …", "--F1:0: …"):
-// the canonical phoneme of a vowel fit (not silence, not a stop) with all three formant targets,
-// or of a closure fit (k or g).
-std::string fitVowelPhoneme(const std::string& given, bool has_all_formants);
-std::string fitStopPhoneme(const std::string& given);
-
-// The `glossa fit` command line that reproduces a vowel fit with these settings (options at
-// their defaults left out; start: the start entry's phoneme as given, empty for the vowel's
-// own), and the fit's target-table entry (TOML): the fitted target, its `source` that command
-// and the formants and effort it achieved. The program writes it; the Python fit returns it.
-std::string vowelFitCommand(const std::string& vowel, const std::array<double, 3>& target_hz,
-                            const VowelFitSettings& settings, const std::string& start);
+// The fit's target-table entry (TOML): the fitted target, its `source` the command that made it
+// (given by the caller: the fit job writes it from its table, tools/jobs/Fit.cpp) and the
+// formants and effort it achieved.
 std::string vowelFitEntry(const std::string& vowel, const VowelFit& fit, const std::string& command);
 
 }  // namespace glossa::synth
