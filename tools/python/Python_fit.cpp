@@ -68,10 +68,7 @@ py::object fit(py::dict a) {
     else if (!muscles.is_none())
         for (const std::string& name : muscles.cast<std::vector<std::string>>())
             r.muscles += (r.muscles.empty() ? "" : ",") + name;
-    const py::handle model = a["model"];
-    if (const std::string path = pathOf(model); !path.empty()) r.model = path;
-    std::shared_ptr<const biomech::TongueModel> m;
-    if (!model.is_none() && pathOf(model).empty()) m = modelOf(model);
+    const std::shared_ptr<const biomech::TongueModel> m = modelArgument(a["model"], r.model);
     PythonReporter report(a["progress"]);
     jobs::FitResult res = withoutGil([&] { return jobs::fit(r, report, m); });
     return r.closure ? closureRecord(res, *res.model) : vowelRecord(res);
@@ -80,10 +77,7 @@ py::object fit(py::dict a) {
 // Every case's results; the suite and every score it names are read before any render.
 py::list check(py::dict a) {
     jobs::CheckRequest r = requestOf(jobs::checkJob(), a, {"model"});
-    const py::handle model = a["model"];
-    if (const std::string path = pathOf(model); !path.empty()) r.model = path;
-    std::shared_ptr<const biomech::TongueModel> m;
-    if (!model.is_none() && pathOf(model).empty()) m = modelOf(model);
+    const std::shared_ptr<const biomech::TongueModel> m = modelArgument(a["model"], r.model);
     PythonReporter report(a["progress"]);
     const jobs::CheckOutcome out = withoutGil([&] { return jobs::check(r, report, m); });
     py::list results;

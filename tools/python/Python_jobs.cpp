@@ -42,6 +42,15 @@ def _job(name, core, params, doc):
 
 }  // namespace
 
+std::shared_ptr<const biomech::TongueModel> modelArgument(py::handle model, std::string& path) {
+    if (model.is_none()) return nullptr;
+    if (const std::string p = pathOf(model); !p.empty()) {
+        path = p;
+        return nullptr;
+    }
+    return modelOf(model);
+}
+
 py::object record(py::dict fields) { return py::module_::import("types").attr("SimpleNamespace")(**fields); }
 
 py::object pythonDefault(const jobs::OptionInfo& o) {
@@ -151,10 +160,7 @@ py::object optionRecord(const jobs::OptionInfo& o) {
 
 py::object simulate(py::dict a) {
     jobs::SimulateRequest r = requestOf(jobs::simulateJob(), a, {"model"});
-    const py::handle model = a["model"];
-    if (const std::string path = pathOf(model); !path.empty()) r.model = path;
-    std::shared_ptr<const biomech::TongueModel> m;
-    if (!model.is_none() && pathOf(model).empty()) m = modelOf(model);
+    const std::shared_ptr<const biomech::TongueModel> m = modelArgument(a["model"], r.model);
     PythonReporter report(a["progress"]);
     auto res = std::make_unique<jobs::SimulateResult>(withoutGil([&] { return jobs::simulate(r, report, m); }));
     py::object out = py::cast(std::move(res));
@@ -213,13 +219,7 @@ void bindMotion(py::module_& m) {
         .def_property_readonly("stats",
                                [](const jobs::SimulateResult& r) {
                                    py::dict d;
-                                   d["steps"] = r.stats.steps;
-                                   d["residual_evaluations"] = r.stats.residual_evaluations;
-                                   d["jacobian_evaluations"] = r.stats.jacobian_evaluations;
-                                   d["linear_setups"] = r.stats.linear_setups;
-                                   d["nonlinear_iterations"] = r.stats.nonlinear_iterations;
-                                   d["error_test_failures"] = r.stats.error_test_failures;
-                                   d["convergence_failures"] = r.stats.convergence_failures;
+                                   addIntegratorCounters(d, r.stats);
                                    return d;
                                })
         .def(

@@ -104,6 +104,10 @@ struct PythonReporter : jobs::Reporter {
     std::vector<std::string> messages;
 };
 
+// A job's model= argument: a glossa.TongueModel (returned; the job uses it), a path (into
+// `path`, which the job reads), or None (the job reads the shipped model, `path`'s default).
+std::shared_ptr<const biomech::TongueModel> modelArgument(py::handle model, std::string& path);
+
 // A types.SimpleNamespace of the fields.
 py::object record(py::dict fields);
 

@@ -52,10 +52,7 @@ py::object render(py::dict a) {
     const py::handle score_arg = a["score"];
     r.score = pathOf(score_arg);
     const scores::Score score = scoreOf(score_arg, a["pitch"]);
-    const py::handle model = a["model"];
-    std::shared_ptr<const biomech::TongueModel> given;
-    if (!model.is_none() && pathOf(model).empty()) given = modelOf(model);
-    if (const std::string path = pathOf(model); !path.empty()) r.model = path;
+    const std::shared_ptr<const biomech::TongueModel> given = modelArgument(a["model"], r.model);
     const jobs::RenderInputs in = jobs::readRenderInputs(r, &score, given);
     PythonReporter report(a["progress"]);
     auto res = std::make_unique<RenderResult>(withoutGil([&] { return jobs::render(r, in, report); }));
@@ -129,15 +126,7 @@ void bindRenderResult(py::module_& m) {
                                    d["areas_s"] = sp.areas_s;
                                    d["sound_s"] = sp.sound_s;
                                    d["formants_s"] = sp.formants_s;
-                                   // SUNDIALS IDA's counters, as `glossa render --stats` prints them
-                                   const auto& t = sp.tongue_stats;
-                                   d["steps"] = t.steps;
-                                   d["residual_evaluations"] = t.residual_evaluations;
-                                   d["jacobian_evaluations"] = t.jacobian_evaluations;
-                                   d["linear_setups"] = t.linear_setups;
-                                   d["nonlinear_iterations"] = t.nonlinear_iterations;
-                                   d["error_test_failures"] = t.error_test_failures;
-                                   d["convergence_failures"] = t.convergence_failures;
+                                   addIntegratorCounters(d, sp.tongue_stats);
                                    return d;
                                })
         .def(

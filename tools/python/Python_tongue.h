@@ -35,6 +35,17 @@ py::array_t<double> perFrame(const std::vector<biomech::TongueFrame>& frames, F 
 
 }  // namespace tongue
 
+// SUNDIALS IDA's counters of a run, as `--stats` prints them.
+inline void addIntegratorCounters(py::dict& d, const biomech::SimulationStats& t) {
+    d["steps"] = t.steps;
+    d["residual_evaluations"] = t.residual_evaluations;
+    d["jacobian_evaluations"] = t.jacobian_evaluations;
+    d["linear_setups"] = t.linear_setups;
+    d["nonlinear_iterations"] = t.nonlinear_iterations;
+    d["error_test_failures"] = t.error_test_failures;
+    d["convergence_failures"] = t.convergence_failures;
+}
+
 // The tongue's tracks of a result with .model, .surface and frames (framesOf(result)): landmarks
 // and contours (mm), muscle and contact forces (N).
 template <class T, class Frames>
