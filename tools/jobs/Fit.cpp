@@ -106,15 +106,6 @@ std::string fitPhoneme(const FitRequest& r) {
     return vowel;
 }
 
-// The entry a fit starts from: --start in any spelling, or the phoneme's own.
-const scores::PhonemeTarget& startEntry(const scores::TargetTable& table, const std::string& phoneme,
-                                        const std::string& start) {
-    const std::string from = start.empty() ? phoneme : scores::canonicalPhoneme(start);
-    if (from.empty()) throw InputError("--start", 0, "unknown phoneme '" + start + "'");
-    if (!table.phonemes.count(from)) throw InputError(table.file, 0, "no entry '" + from + "' to start from");
-    return table.at(from);
-}
-
 std::vector<std::string> muscleList(const std::string& list, const biomech::TongueModel& model) {
     std::vector<std::string> out;
     std::stringstream ss(list);
@@ -261,7 +252,7 @@ FitResult fit(const FitRequest& r, Reporter& report, std::shared_ptr<const biome
     FitResult res;
     res.phoneme = fitPhoneme(r);
     const scores::TargetTable table = scores::readTargetTable(r.targets);
-    const scores::PhonemeTarget& from = startEntry(table, res.phoneme, r.start);
+    const scores::PhonemeTarget& from = scores::startEntry(table, res.phoneme, r.start, "--start");
     res.model =
         given ? std::move(given) : std::make_shared<const biomech::TongueModel>(biomech::readTongueModel(r.model));
     if (r.closure)
