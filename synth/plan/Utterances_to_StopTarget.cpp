@@ -182,4 +182,29 @@ StopPlan planStop(const std::string& stop, const scores::PhonemeTarget& start, c
     return out;
 }
 
+std::string stopPlanEntry(const std::string& stop, const StopPlan& plan, const std::vector<std::string>& contexts,
+                          const std::string& command) {
+    scores::PhonemeTarget target = plan.target;
+    std::string occluded, onset, release, contact, names;
+    char b[64];
+    for (size_t i = 0; i < plan.closures.size() && i < contexts.size(); ++i) {
+        const StopClosure& c = plan.closures[i];
+        const char* sep = i ? "/" : "";
+        names += sep + contexts[i];
+        std::snprintf(b, sizeof b, "%s%.0f", sep, 100 * c.occludedFraction());
+        occluded += b;
+        std::snprintf(b, sizeof b, "%s%+.0f", sep, (c.onset_s - c.start_s) * 1e3);
+        onset += b;
+        std::snprintf(b, sizeof b, "%s%+.0f", sep, (c.release_s - c.end_s) * 1e3);
+        release += b;
+        std::snprintf(b, sizeof b, "%s%.2f", sep, c.median_contact_n);
+        contact += b;
+    }
+    std::snprintf(b, sizeof b, "%.3f", plan.effort);
+    target.source = command + " → in " + names + ": occluded " + occluded + " % of the segment, onset " + onset +
+                    " ms, release " + release + " ms, contact " + contact + " N, effort " + b +
+                    (plan.violation > 0 ? " (constraints NOT met)" : "");
+    return scores::formatTargetEntry(stop, target);
+}
+
 }  // namespace glossa::synth

@@ -264,7 +264,8 @@ class Checks(unittest.TestCase):
                 if o.positional:
                     continue
                 value = True if o.kind == "flag" else ["a", "b"] if o.kind == "list" else \
-                    (int(o.range[0]) if o.kind == "integer" else o.range[0]) if o.range else o.default or "x"
+                    (int(o.range[0]) if o.kind == "integer" else o.range[0]) if o.range else o.default or \
+                    (1 if o.kind in ("real", "integer") else "x")
                 for key in [k for k in o.keys if k != job]:  # (an option named as its command: its array)
                     line = json.loads(batch_line(job, MISSING[job]))
                     line[key] = value
@@ -328,7 +329,8 @@ class Outputs(unittest.TestCase):
         with open(f"{i}/jobs.jsonl", "w") as f:
             f.write(json.dumps({"tube": TUBE_A, "duration": 0.1, "o": "out/a.wav"}) + "\n")
         cls.requests = {
-            "transfer": {"AREAS": TUBE_A, "--lossless": True, "--spectrum": "spec.csv", "--fmax": 5000, "--df": 10},
+            "transfer": {"AREAS": TUBE_A, "--lossless": True, "--spectrum": "spec.csv", "--fmax": 5000, "--df": 10,
+                         "--zeros": "zeros.csv"},
             "tube": {"AREAS": TUBE_A, "--output": "tube.wav", "--duration": 0.2, "--f0": 120, "--seed": 3},
             "formants": {"IN": f"{i}/kak.wav", "--output": "track.Formant", "--format": "praat", "--ceiling": 5500},
             "model": {"--svg": "model.svg", "--modes": True, "--posture": "a", "--output": "modes.csv"},

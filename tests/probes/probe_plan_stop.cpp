@@ -1,6 +1,7 @@
 // A stop planned on V–stop–V utterances (synth::planStop), with the physiology's switches:
 //   build/tests/probe_plan_stop [--stop k] [--contexts a,i,u] [--start k] [--targets TABLE]
-//       [--contact nodes|curve] [--stiffening S] [--max-evaluations N] [--evaluate]
+//       [--contact nodes|curve] [--stiffening S] [--stiffening-law isotropic|fibre_shear]
+//       [--max-evaluations N] [--evaluate]
 // Prints the fitted entry (TOML) and each context's closure; --evaluate only measures the start.
 #include <cstdio>
 #include <cstdlib>
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
                 next() == "curve" ? biomech::ContactSurface::curve : biomech::ContactSurface::nodes;
         else if (a == "--stiffening")
             stiffening = std::atof(next().c_str());
+        else if (a == "--stiffening-law")
+            s.forces.muscle.stiffening = next() == "isotropic" ? biomech::MuscleLaw::Stiffening::isotropic
+                                                               : biomech::MuscleLaw::Stiffening::fibre_shear;
         else if (a == "--max-evaluations")
             s.closure.max_evaluations = std::atoi(next().c_str());
         else if (a == "--evaluate")

@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
             table = argv[++k];
         else if (a == "--rate" && k + 1 < argc)
             settings.articulation.rate = std::atof(argv[++k]);
+        else if (a == "--stiffening-law" && k + 1 < argc)
+            settings.simulation.forces.muscle.stiffening = std::string(argv[++k]) == "isotropic"
+                                                               ? biomech::MuscleLaw::Stiffening::isotropic
+                                                               : biomech::MuscleLaw::Stiffening::fibre_shear;
         else if (a == "--stiffening" && k + 1 < argc)
             settings.simulation.forces.muscle.max_stiffening = std::atof(argv[++k]);
         else

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "NasalPort.h"
 #include "Rows.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
 #include "glossa/acoustics/AreaFunction_io.h"
@@ -65,14 +66,17 @@ const Job<TubeRequest>& tubeJob() {
              .help = "32-bit float WAV instead of 16-bit PCM",
              .python = "float32"},
             maxDurationRow(&R::max_duration_s, "a longer sound is refused before any work"),
+            nasalPortRow(&R::nasal_port_cm2),
+            nasalPortAtRow(&R::nasal_port_at_cm),
         }};
     return job;
 }
 
-acoustics::Waveform tube(const TubeRequest& r, const acoustics::AreaFunctionSequence& seq, const std::string& name,
+acoustics::Waveform tube(const TubeRequest& r, acoustics::AreaFunctionSequence seq, const std::string& name,
                          Reporter& report) {
     using namespace acoustics;
     validate(tubeJob(), r);
+    applyNasalPort(seq.frames, name, r.nasal_port_cm2, r.nasal_port_at_cm);
     RenderSettings rs;
     rs.sample_rate_hz = r.fs_hz;
     if (r.lossless) rs.acoustics = TractAcoustics::lossless();

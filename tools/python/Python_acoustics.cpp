@@ -165,7 +165,8 @@ void bindAcoustics(py::module_& m) {
             const py::handle areas = a["areas"];
             r.areas = pathOf(areas);
             const AreaFunction af = areaFunctionOf(areas, "areas");
-            const jobs::TransferResult res = withoutGil([&] { return jobs::transfer(r, af); });
+            const jobs::TransferResult res =
+                withoutGil([&] { return jobs::transfer(r, af, r.areas.empty() ? "areas" : r.areas); });
             Formants out;
             for (const Formant& x : res.formants) {
                 out.f.push_back(x.frequency_hz);

@@ -37,6 +37,37 @@ py::object closureRecord(const jobs::FitResult& res, const biomech::TongueModel&
     return record(f);
 }
 
+py::object planRecord(const jobs::FitResult& res) {
+    const synth::StopPlan& r = res.plan;
+    py::list closures;
+    for (size_t i = 0; i < r.closures.size() && i < res.contexts.size(); ++i) {
+        const synth::StopClosure& c = r.closures[i];
+        py::dict k;
+        k["context"] = res.contexts[i];
+        k["occluded"] = c.occluded;
+        k["onset_ms"] = (c.onset_s - c.start_s) * kMm;
+        k["release_ms"] = (c.release_s - c.end_s) * kMm;
+        k["occluded_fraction"] = c.occludedFraction();
+        k["median_contact_n"] = c.median_contact_n;
+        k["peak_contact_n"] = c.peak_contact_n;
+        k["penetration_mm"] = c.peak_penetration_m * kMm;
+        k["place_mm"] = py::make_tuple(c.place_x_m * kMm, c.place_y_m * kMm);
+        closures.append(record(k));
+    }
+    py::dict f;
+    f["lambda_mm"] = lambda_mm(r.target);
+    f["lead_ms"] = r.target.lead_s.value_or(0) * kMm;
+    f["release_lead_ms"] = r.target.release_lead_s.value_or(0) * kMm;
+    f["met"] = res.closed;
+    f["closures"] = closures;
+    f["effort"] = r.effort;
+    f["violation"] = r.violation;
+    f["cost"] = r.cost;
+    f["evaluations"] = r.evaluations;
+    f["entry"] = res.entry;  // the target-table entry `glossa fit STOP --closure --contexts …` writes
+    return record(f);
+}
+
 py::object vowelRecord(const jobs::FitResult& res) {
     const synth::VowelFit& r = res.vowel;
     py::list f_hz, contour;
@@ -71,6 +102,7 @@ py::object fit(py::dict a) {
     const std::shared_ptr<const biomech::TongueModel> m = modelArgument(a["model"], r.model);
     PythonReporter report(a["progress"]);
     jobs::FitResult res = withoutGil([&] { return jobs::fit(r, report, m); });
+    if (!res.contexts.empty()) return planRecord(res);
     return r.closure ? closureRecord(res, *res.model) : vowelRecord(res);
 }
 
@@ -109,7 +141,9 @@ void bindFit(py::module_& m) {
               "output=, report= write the entry and the report as the program does.\n"
               "Returns a namespace: lambda_mm, lips_mm, formants_hz, formant_error, effort, cost,\n"
               "evaluations, contour_mm (vowels); lambda_mm, occluded, velar_area_cm2, contact_force_n,\n"
-              "place_mm, muscle_force_n, effort, violation, cost, evaluations (stops); entry (the TOML).");
+              "place_mm, muscle_force_n, effort, violation, cost, evaluations (stops); with contexts= (a planned\n"
+              "stop): lambda_mm, lead_ms, release_lead_ms, met, closures (one per context), effort, violation,\n"
+              "cost, evaluations; entry (the TOML).");
     defineJob(
         m, jobs::describe(jobs::checkJob()), {"suite", "model", "targets", "progress"}, {{"progress", py::none()}},
         [](py::dict a) -> py::object { return check(a); },

@@ -26,7 +26,7 @@ struct ContactLaw {
     double stiffness_n_m = 2e4;  // per contact point
     double onset_m = 2e-4;       // the penalty's quadratic onset (C¹ law)
     double damping_n_s_m = 10;   // normal damping per point: ≈ 2·√(k·m), critical for a surface node
-    ContactSurface surface = ContactSurface::nodes;
+    ContactSurface surface = ContactSurface::curve;
 };
 
 class WallContact {

@@ -73,4 +73,10 @@ StopPlan planStop(const std::string& stop, const scores::PhonemeTarget& start, c
                   const biomech::TongueModel& model, const StopPlanSettings& settings,
                   const std::function<void(int, double)>& progress = {});
 
+// The stop's target-table entry: the plan's target with the start's glottis and aspiration, its
+// `source` the command that made it (given by the caller: the fit job writes it from its table)
+// and what it achieved in each context.
+std::string stopPlanEntry(const std::string& stop, const StopPlan& plan, const std::vector<std::string>& contexts,
+                          const std::string& command);
+
 }  // namespace glossa::synth

@@ -19,7 +19,7 @@ struct CheckRequest {
     std::string suite, junit;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
-    biomech::ContactSurface contact = biomech::ContactSurface::nodes;
+    biomech::ContactSurface contact = biomech::ContactLaw{}.surface;  // the tongue's own
     double max_duration_s = kDefaultMaxDuration_s;
 };
 const Job<CheckRequest>& checkJob();

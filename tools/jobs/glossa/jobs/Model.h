@@ -19,7 +19,7 @@ struct ModelRequest {
     bool modes = false;
     std::string posture = "_", targets = scores::defaultTargetTablePath(), output;
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
-    biomech::ContactSurface contact = biomech::ContactSurface::nodes;
+    biomech::ContactSurface contact = biomech::ContactLaw{}.surface;  // the tongue's own
 };
 const Job<ModelRequest>& modelJob();
 

@@ -23,7 +23,7 @@ struct RenderRequest {
     uint64_t seed = 1;
     std::string model = biomech::defaultTongueModelPath();
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
-    biomech::ContactSurface contact = biomech::ContactSurface::nodes;
+    biomech::ContactSurface contact = biomech::ContactLaw{}.surface;  // the tongue's own
     std::string targets = scores::defaultTargetTablePath();
     double full_scale_pa = 0;
     bool float_wav = false, no_noise = false;

@@ -18,7 +18,7 @@ struct SimulateRequest {
     std::string commands, motion, contours, model = biomech::defaultTongueModelPath();
     double frame_s = 0.005;
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
-    biomech::ContactSurface contact = biomech::ContactSurface::nodes;
+    biomech::ContactSurface contact = biomech::ContactLaw{}.surface;  // the tongue's own
     bool stats = false;
     double max_duration_s = kDefaultMaxDuration_s;
 };

@@ -1,5 +1,6 @@
 // tube: the Kelly–Lochbaum sound of an area function, or of a sequence of them (its own duration).
 #pragma once
+#include <optional>
 #include <string>
 
 #include "glossa/DurationLimit.h"
@@ -18,12 +19,13 @@ struct TubeRequest {
     double peak_dbfs = -1, full_scale_pa = 0;
     bool float_wav = false;
     double max_duration_s = kDefaultMaxDuration_s;
+    std::optional<double> nasal_port_cm2, nasal_port_at_cm;  // every frame's port; absent: the file's
 };
 const Job<TubeRequest>& tubeJob();
 
-// The radiated pressure (Pa at 1 m), written to r.output when named. `name`: what a duration
-// problem names (the file, or "areas" for rows given in Python).
-acoustics::Waveform tube(const TubeRequest& r, const acoustics::AreaFunctionSequence& seq, const std::string& name,
+// The radiated pressure (Pa at 1 m), written to r.output when named; `seq`'s ports opened as the
+// request says. `name`: what a problem with it names (the file, or "areas" for rows given in Python).
+acoustics::Waveform tube(const TubeRequest& r, acoustics::AreaFunctionSequence seq, const std::string& name,
                          Reporter& report);
 acoustics::Waveform tube(const TubeRequest& r, Reporter& report);
 
