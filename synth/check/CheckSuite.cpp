@@ -163,11 +163,13 @@ CheckSuite parseCheckSuite(const std::string& text, const std::string& path) {
 
 std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
                                       const scores::TargetTable& targets, const biomech::TongueModel& model,
-                                      const biomech::SimulationSettings& simulation) {
+                                      const biomech::SimulationSettings& simulation,
+                                      scores::Transitions transitions) {
     const auto t_start = std::chrono::steady_clock::now();
     SpeechSettings s;
     s.simulation = simulation;
     s.articulation.rate = c.rate;
+    s.articulation.transitions = transitions;
     s.formants = std::any_of(c.expect.begin(), c.expect.end(),
                              [](const Expectation& e) { return e.source == "area" && !e.formants.empty(); });
     const Speech sp = scoreToSpeech(score, targets, model, s);

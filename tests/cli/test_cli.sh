@@ -166,6 +166,18 @@ printf 'tg = Read from file: "%s"\nn = Get number of intervals: 1\nt = Get end t
 cmp -s "$T/kak.wav" "$T/kak2.wav" && cmp -s "$T/kak_f.csv" "$T/kak2_f.csv" && cmp -s "$T/kak_a.csv" "$T/kak2_a.csv" \
   && cmp -s "$T/kak_m.csv" "$T/kak2_m.csv" && cmp -s "$T/kak.TextGrid" "$T/kak2.TextGrid" && ok || bad "render: reruns are byte-identical"
 "$G" render "$K" -o "$T/fast.wav" --rate 2 --textgrid "$T/fast.TextGrid" && grep -q "^xmax = 0.325$" "$T/fast.TextGrid" && ok || bad "render --rate 2 halves the timing"
+# --transitions: at rate 2 the last λ ramp (to the final silence's rest) takes the table's
+# transition_ms / 2 (scaled, the default) or transition_ms (fixed); at rate 1 the policies agree.
+tr_s=$(awk '/^transition_ms *=/ { print $3 / 1000 }' "$(dirname "$0")/../../scores/data/targets.toml")
+last_ramp() { tail -2 "$1" | awk -F, 'NR == 1 { t = $1 } NR == 2 { printf "%.6f", $1 - t }'; }
+for p in scaled fixed; do
+  for r in 1 2; do "$G" render "$K" -o "$T/tr.wav" --rate $r --transitions $p --commands "$T/tr_${p}_$r.csv" || bad "render --transitions $p --rate $r"; done
+done
+[ "$(last_ramp "$T/tr_scaled_2.csv")" = "$(awk -v t="$tr_s" 'BEGIN { printf "%.6f", t / 2 }')" ] && ok || bad "--transitions scaled: the ramp at rate 2 is $(last_ramp "$T/tr_scaled_2.csv") s"
+[ "$(last_ramp "$T/tr_fixed_2.csv")" = "$(awk -v t="$tr_s" 'BEGIN { printf "%.6f", t }')" ] && ok || bad "--transitions fixed: the ramp at rate 2 is $(last_ramp "$T/tr_fixed_2.csv") s"
+cmp -s "$T/tr_scaled_1.csv" "$T/tr_fixed_1.csv" && ok || bad "--transitions: the policies differ at rate 1"
+! cmp -s "$T/tr_scaled_2.csv" "$T/tr_fixed_2.csv" && ok || bad "--transitions: the policies agree at rate 2"
+"$G" render "$K" -o "$T/tr.wav" --transitions sometimes 2>"$T/err"; [ $? -eq 2 ] && grep -q "^--transitions: sometimes not in {scaled,fixed}" "$T/err" && ok || bad "--transitions sometimes: $(cat "$T/err")"
 # Progress lines when stderr is not a terminal, only every --progress seconds (none by default
 # for a short render); --max-duration counts the rendered duration (after --rate), before any work.
 "$G" render "$K" -o "$T/p.wav" --progress 0.01 2>"$T/err" && grep -qE "^render: [a-z]+ +[0-9]+ % after [0-9]+ s$" "$T/err" && ok || bad "render --progress: '$(head -3 "$T/err")'"

@@ -393,5 +393,40 @@ class Outputs(unittest.TestCase):
                 self.assertEqual(str(c.exception), err.strip())
 
 
+class Transitions(unittest.TestCase):
+    """The commands' timing policy reaches the library from every front end: at rate 2 the
+    program's, Python's and a batch job's λ commands agree for each policy and differ between
+    the two; at rate 1 the policies agree."""
+
+    def commands(self, front_end, rate, policy):
+        folder = os.path.join(TMP, "transitions", f"{front_end}_{rate}_{policy}")
+        os.makedirs(folder)
+        path = os.path.join(folder, "commands.csv")
+        values = {"SCORE": KAK, "--rate": rate, "--transitions": policy, "--commands": path,
+                  "--output": os.path.join(folder, "x.wav")}
+        if front_end == "program":
+            rc, _, err = run(program_args("render", values))
+            self.assertEqual(rc, 0, err)
+        elif front_end == "python":
+            call("render", values)
+        else:
+            with open(os.path.join(folder, "jobs.jsonl"), "w") as f:
+                f.write(batch_line("render", values) + "\n")
+            rc, _, err = run(["batch", "jobs.jsonl", "--jobs", "1"], cwd=folder)
+            self.assertEqual(rc, 0, err)
+        with open(path, "rb") as f:
+            return f.read()
+
+    def test_the_policy_reaches_the_commands(self):
+        got = {(e, r, p): self.commands(e, r, p) for e in ("program", "python", "batch") for r in (1, 2)
+               for p in ("scaled", "fixed")}
+        for r in (1, 2):
+            for p in ("scaled", "fixed"):
+                self.assertEqual(got[("python", r, p)], got[("program", r, p)], f"python, rate {r}, {p}")
+                self.assertEqual(got[("batch", r, p)], got[("program", r, p)], f"batch, rate {r}, {p}")
+        self.assertEqual(got[("program", 1, "scaled")], got[("program", 1, "fixed")])
+        self.assertNotEqual(got[("program", 2, "scaled")], got[("program", 2, "fixed")])
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)

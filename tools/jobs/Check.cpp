@@ -24,6 +24,7 @@ const Job<CheckRequest>& checkJob() {
             {.names = "--junit", .field = &R::junit, .help = "also write the results as JUnit XML", .flags = kOutput},
             modelRow(&R::model),
             targetsRow(&R::targets),
+            transitionsRow(&R::transitions),
             toleranceRow(&R::tolerance_mm),
             contactRow(&R::contact),
             maxDurationRow(&R::max_duration_s,
@@ -49,7 +50,8 @@ CheckOutcome check(const CheckRequest& r, Reporter& report, std::shared_ptr<cons
     for (size_t i = 0; i < suite.cases.size(); ++i) {
         const auto& c = suite.cases[i];
         report.progress(c.name.c_str(), static_cast<double>(i) / suite.cases.size());
-        for (const auto& res : synth::runCheckCase(c, scores_of_cases[i], targets, *model, simulation)) {
+        for (const auto& res : synth::runCheckCase(c, scores_of_cases[i], targets, *model, simulation,
+                                                   transitionsOf(r.transitions))) {
             report.print(synth::formatCheckLine(res) + "\n");
             (res.pass ? out.passed : out.failed)++;
             out.results.push_back(res);

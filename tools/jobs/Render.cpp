@@ -72,6 +72,7 @@ const Job<RenderRequest>& renderJob() {
              .field = &R::rate,
              .help = "speaking rate: R times faster (timing only; targets unchanged)",
              .check = inRange(scores::ArticulationSettings::kMinRate, scores::ArticulationSettings::kMaxRate)},
+            transitionsRow(&R::transitions),
             {.names = "--fs",
              .field = &R::fs_hz,
              .help = "output sample rate",
@@ -126,6 +127,7 @@ namespace {
 synth::SpeechSettings speechSettings(const RenderRequest& r) {
     synth::SpeechSettings s;
     s.articulation.rate = r.rate;
+    s.articulation.transitions = transitionsOf(r.transitions);
     s.simulation.frame_s = r.frame_s;
     s.simulation.tolerance_m = 1e-3 * r.tolerance_mm;
     s.simulation.forces.contact.surface = r.contact;

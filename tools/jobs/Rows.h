@@ -1,6 +1,6 @@
 // The rows several jobs share, each written once: the tongue model, the target table, the
-// integrator's tolerance, the contact surface, the duration limit, --no-noise (private to the
-// jobs layer).
+// integrator's tolerance, the contact surface, the commands' timing policy, the duration limit,
+// --no-noise (private to the jobs layer).
 #pragma once
 #include "glossa/DurationLimit.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
@@ -8,6 +8,7 @@
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/jobs/Options.h"
 #include "glossa/scores/PhonemeTargets.h"
+#include "glossa/scores/Score_to_Articulation.h"
 
 namespace glossa::jobs {
 
@@ -58,6 +59,21 @@ inline void removeNoise(acoustics::RenderSettings& s) {
 template <class R>
 Option<R> noNoiseRow(bool R::*m) {
     return {.names = "--no-noise", .field = m, .help = "no jitter, shimmer, aspiration, frication or bursts"};
+}
+
+// What the speaking rate does to the λ commands' timing (scores::Transitions): their transitions
+// and leads shrink with the segments ('scaled'), or keep their durations ('fixed').
+inline std::vector<std::string> transitionsNames() { return {"scaled", "fixed"}; }
+inline scores::Transitions transitionsOf(const std::string& name) {
+    return name == "fixed" ? scores::Transitions::fixed : scores::Transitions::scaled;
+}
+template <class R>
+Option<R> transitionsRow(std::string R::*m) {
+    return {.names = "--transitions",
+            .field = m,
+            .help = "what --rate does to the λ commands: 'scaled' (their transitions and leads shrink with the "
+                    "segments) or 'fixed' (they keep their durations, transition_ms and the leads)",
+            .check = oneOf(transitionsNames())};
 }
 
 // The name the duration limit's message gives (core/DurationLimit.h).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "glossa/biomech/TongueSimulation.h"
+#include "glossa/scores/Score_to_Articulation.h"
 
 namespace glossa::synth {
 
@@ -73,11 +74,12 @@ std::vector<scores::Score> readCheckScores(const CheckSuite& suite, const scores
                                            double max_duration_s, const std::string& limit = "");
 
 // Renders the case's score (read and checked against the targets by the caller: the default
-// pipeline with the tongue's `simulation` settings, the case's rate) and measures every
-// expectation. A failed simulation is a SimulationError.
+// pipeline with the tongue's `simulation` settings, the case's rate and the commands' timing
+// policy at that rate) and measures every expectation. A failed simulation is a SimulationError.
 std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
                                       const scores::TargetTable& targets, const biomech::TongueModel& model,
-                                      const biomech::SimulationSettings& simulation = {});
+                                      const biomech::SimulationSettings& simulation = {},
+                                      scores::Transitions transitions = scores::Transitions::scaled);
 
 // One result as `glossa check` prints it: "PASS|FAIL case: what = measured, expected range".
 std::string formatCheckLine(const CheckResult& r);

@@ -20,6 +20,7 @@ struct RenderRequest {
     std::string score;
     std::string wav = "out.wav", formants, areas, motion, contours, forces, commands, textgrid, svg, html;
     double rate = 1, fs_hz = 44100, frame_s = 0.005;
+    std::string transitions = "scaled";  // scores::Transitions
     uint64_t seed = 1;
     std::string model = biomech::defaultTongueModelPath();
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
