@@ -163,8 +163,7 @@ CheckSuite parseCheckSuite(const std::string& text, const std::string& path) {
 
 std::vector<CheckResult> runCheckCase(const CheckCase& c, const scores::Score& score,
                                       const scores::TargetTable& targets, const biomech::TongueModel& model,
-                                      const biomech::SimulationSettings& simulation,
-                                      scores::Transitions transitions) {
+                                      const biomech::SimulationSettings& simulation, scores::Transitions transitions) {
     const auto t_start = std::chrono::steady_clock::now();
     SpeechSettings s;
     s.simulation = simulation;

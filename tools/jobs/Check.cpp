@@ -50,8 +50,8 @@ CheckOutcome check(const CheckRequest& r, Reporter& report, std::shared_ptr<cons
     for (size_t i = 0; i < suite.cases.size(); ++i) {
         const auto& c = suite.cases[i];
         report.progress(c.name.c_str(), static_cast<double>(i) / suite.cases.size());
-        for (const auto& res : synth::runCheckCase(c, scores_of_cases[i], targets, *model, simulation,
-                                                   transitionsOf(r.transitions))) {
+        for (const auto& res :
+             synth::runCheckCase(c, scores_of_cases[i], targets, *model, simulation, transitionsOf(r.transitions))) {
             report.print(synth::formatCheckLine(res) + "\n");
             (res.pass ? out.passed : out.failed)++;
             out.results.push_back(res);

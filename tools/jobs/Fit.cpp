@@ -264,9 +264,8 @@ std::function<void(int, double)> fitProgress(Reporter& report, int budget) {
     };
 }
 
-void planStop(const scores::TargetTable& table, const scores::PhonemeTarget& from,
-              const biomech::TongueModel& model, const synth::ClosureFitSettings& closure, Reporter& report,
-              FitResult& res) {
+void planStop(const scores::TargetTable& table, const scores::PhonemeTarget& from, const biomech::TongueModel& model,
+              const synth::ClosureFitSettings& closure, Reporter& report, FitResult& res) {
     synth::StopPlanSettings s;
     s.closure = closure;
     s.contexts = res.contexts;

@@ -19,8 +19,9 @@ template <class R>
 Option<R> nasalPortRow(std::optional<double> R::*m) {
     return {.names = "--nasal-port",
             .field = m,
-            .help = "velopharyngeal port area of every frame (0 closes it; overrides the file's nasal_port_cm2 "
-                    "column)",
+            .help =
+                "velopharyngeal port area of every frame (0 closes it; overrides the file's nasal_port_cm2 "
+                "column)",
             .unit = "cm2",
             .check = inRange(0, 10)};
 }

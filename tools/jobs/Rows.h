@@ -71,8 +71,9 @@ template <class R>
 Option<R> transitionsRow(std::string R::*m) {
     return {.names = "--transitions",
             .field = m,
-            .help = "what --rate does to the λ commands: 'scaled' (their transitions and leads shrink with the "
-                    "segments) or 'fixed' (they keep their durations, transition_ms and the leads)",
+            .help =
+                "what --rate does to the λ commands: 'scaled' (their transitions and leads shrink with the "
+                "segments) or 'fixed' (they keep their durations, transition_ms and the leads)",
             .check = oneOf(transitionsNames())};
 }
 

@@ -11,43 +11,44 @@ namespace glossa::jobs {
 
 const Job<TransferRequest>& transferJob() {
     using R = TransferRequest;
-    static const Job<R> job{"transfer",
-                            "Exact formants (F1–F5, bandwidths) of an area function",
-                            "Output (stdout): formant,frequency_hz,bandwidth_hz for formants 1..5; an empty cell\n"
-                            "where no formant lies below 7 kHz. With the nasal port open (--nasal-port, or the file's\n"
-                            "nasal_port_cm2 column) the formants are the poles of the tract with its nose, and --zeros\n"
-                            "lists its antiresonances (none with the port closed). Physics: docs/acoustics.md.",
-                            {
-                                {.names = "AREAS",
-                                 .field = &R::areas,
-                                 .help = "area function CSV: length_cm,area_cm2, glottis first",
-                                 .flags = kRequired},
-                                {.names = "--lossless",
-                                 .field = &R::lossless,
-                                 .help = "hard walls, no losses, ideal open end (p = 0 at the lips)"},
-                                {.names = "--spectrum",
-                                 .field = &R::spectrum,
-                                 .help = "write |U_out/U_glottis| as CSV frequency_hz,magnitude_db (U_out: the lips' and nostrils' "
-                                         "flow)",
-                                 .flags = kOutput},
-                                {.names = "--fmax",
-                                 .field = &R::fmax_hz,
-                                 .help = "highest frequency of --spectrum",
-                                 .unit = "Hz",
-                                 .check = inRange(10, 100000)},
-                                {.names = "--df",
-                                 .field = &R::df_hz,
-                                 .help = "frequency step of --spectrum",
-                                 .unit = "Hz",
-                                 .check = inRange(0.01, 1000)},
-                                nasalPortRow(&R::nasal_port_cm2),
-                                nasalPortAtRow(&R::nasal_port_at_cm),
-                                {.names = "--zeros",
-                                 .field = &R::zeros,
-                                 .help = "write the antiresonances (zeros of U_out/U_glottis, nasal port open) as CSV "
-                                         "antiresonance,frequency_hz,bandwidth_hz",
-                                 .flags = kOutput},
-                            }};
+    static const Job<R> job{
+        "transfer",
+        "Exact formants (F1–F5, bandwidths) of an area function",
+        "Output (stdout): formant,frequency_hz,bandwidth_hz for formants 1..5; an empty cell\n"
+        "where no formant lies below 7 kHz. With the nasal port open (--nasal-port, or the file's\n"
+        "nasal_port_cm2 column) the formants are the poles of the tract with its nose, and --zeros\n"
+        "lists its antiresonances (none with the port closed). Physics: docs/acoustics.md.",
+        {
+            {.names = "AREAS",
+             .field = &R::areas,
+             .help = "area function CSV: length_cm,area_cm2, glottis first",
+             .flags = kRequired},
+            {.names = "--lossless",
+             .field = &R::lossless,
+             .help = "hard walls, no losses, ideal open end (p = 0 at the lips)"},
+            {.names = "--spectrum",
+             .field = &R::spectrum,
+             .help = "write |U_out/U_glottis| as CSV frequency_hz,magnitude_db (U_out: the lips' and nostrils' "
+                     "flow)",
+             .flags = kOutput},
+            {.names = "--fmax",
+             .field = &R::fmax_hz,
+             .help = "highest frequency of --spectrum",
+             .unit = "Hz",
+             .check = inRange(10, 100000)},
+            {.names = "--df",
+             .field = &R::df_hz,
+             .help = "frequency step of --spectrum",
+             .unit = "Hz",
+             .check = inRange(0.01, 1000)},
+            nasalPortRow(&R::nasal_port_cm2),
+            nasalPortAtRow(&R::nasal_port_at_cm),
+            {.names = "--zeros",
+             .field = &R::zeros,
+             .help = "write the antiresonances (zeros of U_out/U_glottis, nasal port open) as CSV "
+                     "antiresonance,frequency_hz,bandwidth_hz",
+             .flags = kOutput},
+        }};
     return job;
 }
 
@@ -80,7 +81,8 @@ TransferResult transfer(const TransferRequest& r, acoustics::AreaFunction af, co
     search.max_formants = r.max_formants;
     TransferResult res;
     res.formants = areaFunctionFormants(tract, ac, search);
-    if (!r.zeros.empty()) writeTextFileAtomically(r.zeros, formantRows("antiresonance", areaFunctionZeros(tract, ac), 5));
+    if (!r.zeros.empty())
+        writeTextFileAtomically(r.zeros, formantRows("antiresonance", areaFunctionZeros(tract, ac), 5));
     if (!r.spectrum.empty()) {
         std::vector<double> f;
         for (double x = 0; x <= r.fmax_hz + 1e-9; x += r.df_hz) f.push_back(x);

@@ -19,7 +19,7 @@ struct CheckRequest {
     std::string suite, junit;
     std::string model = biomech::defaultTongueModelPath(), targets = scores::defaultTargetTablePath();
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
-    std::string transitions = "scaled";  // scores::Transitions, of every case
+    std::string transitions = "scaled";                               // scores::Transitions, of every case
     biomech::ContactSurface contact = biomech::ContactLaw{}.surface;  // the tongue's own
     double max_duration_s = kDefaultMaxDuration_s;
 };

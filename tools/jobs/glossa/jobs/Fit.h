@@ -23,10 +23,10 @@ struct FitRequest {
     std::optional<double> f1_hz, f2_hz, f3_hz;
     bool closure = false;
     double effort = synth::VowelFitSettings{}.effort_weight;
-    std::string contexts;                // with closure: the context vowels, comma-separated ("": a held closure)
-    std::string start, muscles;          // muscles: comma-separated; "" = the fit's own
+    std::string contexts;        // with closure: the context vowels, comma-separated ("": a held closure)
+    std::string start, muscles;  // muscles: comma-separated; "" = the fit's own
     std::string start_lambda, start_lips, start_timing;  // the start given in place of the entry's ("": its own)
-    std::optional<int> max_evaluations;  // the fit's own: 200 for a vowel, 300 for a closure
+    std::optional<int> max_evaluations;                  // the fit's own: 200 for a vowel, 300 for a closure
     bool no_lips = false;
     double tolerance_mm = biomech::SimulationSettings{}.tolerance_m * 1e3;
     biomech::ContactSurface contact = biomech::ContactLaw{}.surface;  // the tongue's own

@@ -15,7 +15,7 @@ struct TransferRequest {
     std::string areas, spectrum, zeros;
     bool lossless = false;
     double fmax_hz = 8000, df_hz = 5;
-    std::optional<double> nasal_port_cm2, nasal_port_at_cm;  // every frame's port; absent: the file's
+    std::optional<double> nasal_port_cm2, nasal_port_at_cm;      // every frame's port; absent: the file's
     int max_formants = acoustics::FormantSearch{}.max_formants;  // not an option: the rows printed (Python's)
 };
 const Job<TransferRequest>& transferJob();
