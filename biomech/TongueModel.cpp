@@ -107,13 +107,19 @@ void readAnatomy(const json& j, TongueModel& m) {
     }
     if (!j.contains("area_function")) return;  // a tongue without a tract (tests, simulate)
     const json& aj = j.at("area_function");
-    a.grid_area_scale = aj.value("area_scale", 1.0);
+    a.grid.area_scale = aj.value("area_scale", 1.0);
+    const auto plane = [](const json& p) {
+        const Eigen::Vector2d v = point(p);
+        return Point2{v.x(), v.y()};
+    };
     for (const auto& gj : aj.at("grid"))
-        a.grid.push_back(
-            {point(gj.at("inner")), point(gj.at("outer")), gj.at("alpha").get<double>(), gj.at("beta").get<double>()});
+        a.grid.lines.push_back(
+            {plane(gj.at("inner")), plane(gj.at("outer")), gj.at("alpha").get<double>(), gj.at("beta").get<double>()});
     if (aj.contains("larynx")) {
         const json& lj = aj.at("larynx");
-        a.larynx_law = {lj.at("length_m").get<double>(), lj.at("alpha").get<double>(), lj.at("beta").get<double>()};
+        a.grid.larynx_length_m = lj.at("length_m").get<double>();
+        a.grid.larynx_alpha = lj.at("alpha").get<double>();
+        a.grid.larynx_beta = lj.at("beta").get<double>();
     }
     const auto& larynx = named(m.outlines, "larynx");  // front → rear: the glottis
     a.glottis_front_m = larynx.front();

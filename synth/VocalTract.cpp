@@ -17,12 +17,8 @@ acoustics::Point2 pt(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 
 VocalTract::VocalTract(const biomech::TongueModel& model) {
     const biomech::SpeakerAnatomy& a = model.anatomy;
-    if (a.grid.size() < 2) throw std::invalid_argument("the tongue model has no area-function grid");
-    for (const auto& g : a.grid) grid_.lines.push_back({pt(g.inner_m), pt(g.outer_m), g.alpha, g.beta});
-    grid_.area_scale = a.grid_area_scale;
-    grid_.larynx_length_m = a.larynx_law.length_m;
-    grid_.larynx_alpha = a.larynx_law.alpha;
-    grid_.larynx_beta = a.larynx_law.beta;
+    if (a.grid.lines.size() < 2) throw std::invalid_argument("the tongue model has no area-function grid");
+    grid_ = a.grid;
     glottis_inner_ = pt(a.glottis_front_m);
     glottis_outer_ = pt(a.glottis_rear_m);
     for (auto it = a.laryngopharynx_m.rbegin(); it != a.laryngopharynx_m.rend(); ++it) below_tongue_.push_back(pt(*it));

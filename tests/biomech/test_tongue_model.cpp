@@ -111,9 +111,9 @@ TEST(TongueModel, BadFilesAreInputErrors) {
 TEST(TongueModel, AnatomyComesFromTheNamedOutlines) {
     const TongueModel m = readTongueModel(defaultTongueModelPath());
     const SpeakerAnatomy& a = m.anatomy;
-    EXPECT_EQ(a.grid.size(), 31u);  // Maeda's semi-polar grid
-    EXPECT_DOUBLE_EQ(a.grid_area_scale, 1.4);
-    EXPECT_GT(a.larynx_law.length_m, 0);
+    EXPECT_EQ(a.grid.lines.size(), 31u);  // Maeda's semi-polar grid
+    EXPECT_DOUBLE_EQ(a.grid.area_scale, 1.4);
+    EXPECT_GT(a.grid.larynx_length_m, 0);
     const Wall* larynx = nullptr;
     for (const auto& o : m.outlines)
         if (o.name == "larynx") larynx = &o;

@@ -24,9 +24,9 @@ const biomech::TongueModel& model() { return glossa::test::shippedModel(); }
 
 TEST(VocalTract, AtRestTheTractIsOpenGlottisToLipsWithTheLipTubeLast) {
     const synth::VocalTract tract(model());
-    EXPECT_EQ(tract.grid().lines.size(), model().anatomy.grid.size());
-    EXPECT_EQ(tract.grid().area_scale, model().anatomy.grid_area_scale);
-    EXPECT_EQ(tract.grid().larynx_length_m, model().anatomy.larynx_law.length_m);
+    EXPECT_EQ(tract.grid().lines.size(), model().anatomy.grid.lines.size());
+    EXPECT_EQ(tract.grid().area_scale, model().anatomy.grid.area_scale);
+    EXPECT_EQ(tract.grid().larynx_length_m, model().anatomy.grid.larynx_length_m);
     const LipTube lips{.length_m = 0.012, .opening_height_m = 0.008, .opening_width_m = 0.040};
     const acoustics::AreaFunction af = tract.areaFunction(model().mesh.nodes_m, lips);
     ASSERT_GE(af.sections(), 20);
@@ -74,6 +74,6 @@ TEST(VocalTract, ATongueInThePalateClosesTheTract) {
 
 TEST(VocalTract, AModelWithoutAnAreaFunctionGridIsRefused) {
     biomech::TongueModel m = model();
-    m.anatomy.grid.resize(1);
+    m.anatomy.grid.lines.resize(1);
     EXPECT_THROW(synth::VocalTract{m}, std::invalid_argument);
 }

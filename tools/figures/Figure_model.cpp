@@ -34,7 +34,8 @@ std::string modelFigureSvg(const biomech::TongueModel& m) {
     for (const auto& p : x) extend(p);
     for (const auto& w : tractWalls(m))
         for (const auto& p : w.points_mm) extend(Eigen::Vector2d(p[0], p[1]) * 1e-3);
-    for (const auto& g : m.anatomy.grid) extend(g.inner_m), extend(g.outer_m);
+    for (const auto& g : m.anatomy.grid.lines)
+        extend(Eigen::Vector2d(g.inner.x_m, g.inner.y_m)), extend(Eigen::Vector2d(g.outer.x_m, g.outer.y_m));
     for (const auto& mu : m.muscles)
         for (const auto& f : mu.fibers)
             for (const auto& p : f.points) extend(m.position(p, x));
@@ -49,9 +50,9 @@ std::string modelFigureSvg(const biomech::TongueModel& m) {
         for (int a = 0; a < 4; ++a) p.push_back({x[q[a]].x() * 1e3, x[q[a]].y() * 1e3});
         ax.polygon(p, "#f4d9d0", {"#555", 0.5});
     }
-    for (size_t g = 0; g < m.anatomy.grid.size(); ++g) {  // Maeda's semi-polar grid lines
-        const auto& l = m.anatomy.grid[g];
-        ax.line({{l.inner_m.x() * 1e3, l.inner_m.y() * 1e3}, {l.outer_m.x() * 1e3, l.outer_m.y() * 1e3}}, {"#999", 0.6},
+    for (size_t g = 0; g < m.anatomy.grid.lines.size(); ++g) {  // Maeda's semi-polar grid lines
+        const auto& l = m.anatomy.grid.lines[g];
+        ax.line({{l.inner.x_m * 1e3, l.inner.y_m * 1e3}, {l.outer.x_m * 1e3, l.outer.y_m * 1e3}}, {"#999", 0.6},
                 "grid line " + std::to_string(g + 1));
     }
     for (const auto& wl : tractWalls(m)) ax.line(wl.points_mm, {"#1f3a93", 2, wl.name == "lips" ? "4,2" : ""}, wl.name);

@@ -71,11 +71,11 @@ std::string summaryOf(const biomech::TongueModel& m, const std::string& path) {
         add(std::snprintf(line, sizeof line, "landmark %s: %.1f, %.1f mm\n", name.c_str(), p.x() * 1e3, p.y() * 1e3));
     add(std::snprintf(line, sizeof line, "lips: tube %.0f mm, opening %.0f x %.0f mm\n", m.anatomy.lips.length_m * 1e3,
                       m.anatomy.lips.opening_height_m * 1e3, m.anatomy.lips.opening_width_m * 1e3));
-    if (!m.anatomy.grid.empty())
+    const SagittalGrid& g = m.anatomy.grid;
+    if (!g.lines.empty())
         add(std::snprintf(line, sizeof line,
                           "area-function grid: %zu lines, A = %.2f*alpha*w^beta; larynx law %.2f*w^%.2f over %.0f mm\n",
-                          m.anatomy.grid.size(), m.anatomy.grid_area_scale, m.anatomy.larynx_law.alpha,
-                          m.anatomy.larynx_law.beta, m.anatomy.larynx_law.length_m * 1e3));
+                          g.lines.size(), g.area_scale, g.larynx_alpha, g.larynx_beta, g.larynx_length_m * 1e3));
     return out;
 }
 

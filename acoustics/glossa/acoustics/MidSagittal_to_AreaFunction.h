@@ -21,28 +21,16 @@
 #include <vector>
 
 #include "glossa/LipTube.h"
+#include "glossa/Point2.h"
+#include "glossa/SagittalGrid.h"
 #include "glossa/acoustics/AreaFunction.h"
 
 namespace glossa::acoustics {
 
-struct Point2 {
-    double x_m = 0, y_m = 0;
-};
+using glossa::Point2;  // core's (core/glossa/Point2.h), the grid's too (core/glossa/SagittalGrid.h)
+using glossa::SagittalGrid;
+using glossa::SagittalGridLine;
 using Polyline = std::vector<Point2>;
-
-struct SagittalGridLine {
-    Point2 inner, outer;         // the line's ends, inner (tongue side) → outer (wall side)
-    double alpha = 1, beta = 1;  // A[cm²] = scale·α·w[cm]^β
-};
-
-struct SagittalGrid {
-    std::vector<SagittalGridLine> lines;  // glottis → lips
-    double area_scale = 1;                // Maeda's ×1.4 for speaker PB
-    // The laryngeal tube: cuts within this distance of the glottis (along the midline, the
-    // glottis included) use the larynx law A[cm²] = α·w^β instead (Soquet et al. 2002, region 1;
-    // a pharyngeal law there makes the epilarynx 3–4× too wide). Length 0: no larynx law.
-    double larynx_length_m = 0, larynx_alpha = 1, larynx_beta = 1;
-};
 
 struct MidSagittalOutline {
     Polyline inner, outer;                // each from the larynx up to the mouth

@@ -10,22 +10,13 @@
 #include <Eigen/Core>
 
 #include "glossa/LipTube.h"
+#include "glossa/SagittalGrid.h"
 
 namespace glossa::biomech {
 
 struct SpeakerAnatomy {
-    // A grid line from its inner to its outer end, with the law A[cm²] = grid_area_scale·α·w[cm]^β.
-    struct GridLine {
-        Eigen::Vector2d inner_m, outer_m;
-        double alpha = 1, beta = 1;
-    };
-    struct LarynxLaw {
-        double length_m = 0, alpha = 1, beta = 1;  // the laryngeal tube's own law, A[cm²] = α·w[cm]^β
-    };
-    std::vector<GridLine> grid;  // glottis → lips; empty: no area function
-    double grid_area_scale = 1;  // Maeda's ×1.4 for speaker PB
-    LarynxLaw larynx_law;
-    LipTube lips;  // the lip tube ahead of the incisors, at rest
+    SagittalGrid grid;  // Maeda's grid with its area laws and the larynx law; no lines: no area function
+    LipTube lips;       // the lip tube ahead of the incisors, at rest
     Eigen::Vector2d glottis_front_m = Eigen::Vector2d::Zero(), glottis_rear_m = Eigen::Vector2d::Zero();
     // The inner contour below the tongue: the anterior laryngopharynx, from its top down to the
     // larynx's front (outline "anterior_laryngopharynx").
