@@ -8,6 +8,7 @@
 #include "Bobyqa.h"
 #include "glossa/InputError.h"
 #include "glossa/acoustics/AreaFunctionSequence_to_Sound.h"
+#include "glossa/biomech/TongueModes.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/biomech/TongueSurface.h"
 #include "glossa/synth/VocalTract.h"
@@ -41,16 +42,11 @@ public:
 
     Evaluation evaluate(const std::vector<double>& p) {
         Evaluation e;
-        MotorCommands c;
-        c.muscles = s_.muscles;
-        c.time_s = {0, s_.ramp_s, s_.hold_s};
         const std::vector<double> lam(p.begin(), p.begin() + s_.muscles.size());
-        c.offset_m = {std::vector<double>(lam.size(), 0.0), lam, lam};
-        std::vector<biomech::TongueFrame> frames;
+        biomech::TongueFrame f;
         try {
-            frames = sim_.run(c, 0, s_.hold_s);  // every run starts from rest
+            f = biomech::heldPosture(sim_, s_.muscles, lam, s_.ramp_s, s_.hold_s);  // every run starts from rest
         } catch (const SimulationError&) { return e; }
-        const auto& f = frames.back();
         const LipTube lips = s_.fit_lips ? lipsAt(p, lam.size()) : start_.lips;
         const acoustics::AreaFunction af = tract_.areaFunction(f.x, lips);
         if (af.minArea_m2() < acoustics::kOcclusionArea_m2) return e;  // closed: not a vowel

@@ -23,9 +23,14 @@ struct TongueMode {
     double damping_ratio = 0;  // ζ (1 = critical)
 };
 
-// The posture the tongue holds under constant λ offsets (per muscle name, m): reached by a
-// ramp of `ramp_s` from rest and held until `hold_s` (the state then is at rest within the
-// simulation's tolerance; the same posture `glossa fit` and `glossa render` reach).
+// The posture the tongue holds under constant λ offsets (per muscle name, m): reached from rest
+// by a ramp of `ramp_s` and held until `hold_s` — the one computation of a held posture (the
+// modes here, and the planning fits: synth/plan/). The tongue creeps towards equilibrium with a
+// time constant of ≈ 0.1 s: held /a/ (its table λ) has its TT, TB and TD landmarks within
+// 0.13 mm of their place at 1.2 s after 0.35 s (the fits' hold, VowelFitSettings), within
+// 0.005 mm after 0.6 s (the default, for the modes: a linearisation at a state still moving by a
+// few mm/s gives other modes — /a/'s first at 29.7 Hz, ζ 3.15, after 0.35 s; 25.6 Hz, ζ 4.32 after
+// 0.6 s).
 TongueFrame heldPosture(TongueSimulation& sim, const std::vector<std::string>& muscles,
                         const std::vector<double>& lambda_offset_m, double ramp_s = 0.1, double hold_s = 0.6);
 
