@@ -393,6 +393,31 @@ class Outputs(unittest.TestCase):
                 self.assertEqual(str(c.exception), err.strip())
 
 
+class PlannedStop(unittest.TestCase):
+    """A stop planned on V–stop–V utterances (fit --closure --contexts): the program and Python
+    write the same entry and report, and the entry's recorded command, run again, writes it again."""
+
+    def test_program_python_and_the_recorded_command_agree(self):
+        folder = os.path.join(TMP, "planned_stop")
+        os.makedirs(folder)
+        values = {"VOWEL": "k", "--closure": True, "--contexts": "a,i", "--max-evaluations": 2,
+                  "--start-timing": "60,10"}
+        out = {f: os.path.join(folder, f) for f in ("p.toml", "p.csv", "y.toml", "y.csv", "again.toml")}
+        rc, _, err = run(program_args("fit", dict(values, **{"--output": out["p.toml"], "--report": out["p.csv"]})))
+        self.assertIn(rc, (0, 3), err)  # 3: the constraints not met within two evaluations
+        result = call("fit", dict(values, **{"--output": out["y.toml"], "--report": out["y.csv"]}))
+        self.assertEqual(result.met, rc == 0)
+        for a, b in (("p.toml", "y.toml"), ("p.csv", "y.csv")):
+            self.assertEqual(normalised(out[a]), normalised(out[b]), a)
+        with open(out["p.toml"], encoding="utf-8") as f:
+            source = re.search(r'^source = "glossa (.*?) → ', f.read(), re.M).group(1)
+        self.assertIn("--contexts a,i --start-lambda", source)
+        self.assertIn("--start-timing 60,10", source)
+        rc2, _, err = run(source.split() + ["-o", out["again.toml"]])
+        self.assertEqual(rc2, rc, err)
+        self.assertEqual(normalised(out["again.toml"]), normalised(out["p.toml"]), "the recorded command")
+
+
 class Transitions(unittest.TestCase):
     """The commands' timing policy reaches the library from every front end: at rate 2 the
     program's, Python's and a batch job's λ commands agree for each policy and differ between
