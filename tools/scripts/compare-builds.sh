@@ -42,7 +42,7 @@ record() {  # GLOSSA FOLDER
   run formants_kakp formants kak.wav --format praat --ceiling 5500 --step 0.01 --window 0.03 --formants 4.5
   run simulate simulate "$ROOT/biomech/examples/ggp_sty_hg.csv" -o sim.m.csv --contours sim.c.csv --frame 0.01
   run simulate_stdout simulate "$ROOT/biomech/examples/ggp_sty_hg.csv" --contact nodes --tolerance 0.01
-  run model model --svg model.svg
+  run model model --svg model.svg --model "$ROOT/biomech/data/tongue2d.json"  # (the summary names its file)
   run model_modes model --modes --posture k -o modes_k.csv
   run analyze analyze kak.m.csv --textgrid kak.TextGrid -o kin.csv
   run analyze_stdout analyze kik.m.csv --lowpass 10 --min-speed 2
