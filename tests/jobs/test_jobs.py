@@ -383,6 +383,26 @@ class Outputs(unittest.TestCase):
                 if job in text_of:
                     self.assertTrue(out.startswith(text_of[job](result)), f"{job}: the printed text")
 
+    def test_no_other_row_writes_a_file(self):
+        """A row the table does not mark as an output writes nothing: each text row of each job,
+        given a file name on top of the job's request, leaves no such file (an input then fails to
+        be read, a name or list is refused or used as text). An output row without its flag,
+        which batch would not know, fails here."""
+        for job in glossa.jobs:
+            for o in options(job):
+                if o.positional or o.output or o.program_only or o.kind not in ("text", "list"):
+                    continue
+                with self.subTest(job=job, option=o.name):
+                    folder = tempfile.mkdtemp(dir=TMP)
+                    values = dict(self.requests[job])
+                    if job == "batch":
+                        shutil.copy(values["JOBS"], folder)
+                        values["JOBS"] = "jobs.jsonl"
+                    values[o.name] = ["probe1.out", "probe2.out"] if o.kind == "list" else "probe1.out"
+                    run(program_args(job, values), cwd=folder)
+                    self.assertEqual({"probe1.out", "probe2.out"} & files_in(folder), set(),
+                                     f"{job} {o.name} writes a file the table does not name as an output")
+
     def test_a_missing_input_is_the_same_message(self):
         for job in glossa.jobs:
             with self.subTest(job=job):
