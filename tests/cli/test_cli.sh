@@ -177,6 +177,10 @@ done
 [ "$(last_ramp "$T/tr_fixed_2.csv")" = "$(awk -v t="$tr_s" 'BEGIN { printf "%.6f", t }')" ] && ok || bad "--transitions fixed: the ramp at rate 2 is $(last_ramp "$T/tr_fixed_2.csv") s"
 cmp -s "$T/tr_scaled_1.csv" "$T/tr_fixed_1.csv" && ok || bad "--transitions: the policies differ at rate 1"
 ! cmp -s "$T/tr_scaled_2.csv" "$T/tr_fixed_2.csv" && ok || bad "--transitions: the policies agree at rate 2"
+# … and check renders each case at its rate with the policy given.
+printf '[[case]]\nname = "kak2"\nscore = "%s"\nrate = 2\n  [[case.expect]]\n  segment = "a"\n  F2_hz = [100, 3000]\n  source = "audio"\n' "$(readlink -f "$K")" >"$T/tr_suite.toml"
+"$G" check "$T/tr_suite.toml" --transitions scaled >"$T/tr_check_s.txt" && "$G" check "$T/tr_suite.toml" --transitions fixed >"$T/tr_check_f.txt" \
+  && ! cmp -s "$T/tr_check_s.txt" "$T/tr_check_f.txt" && ok || bad "check --transitions: the policies measure the same at rate 2"
 "$G" render "$K" -o "$T/tr.wav" --transitions sometimes 2>"$T/err"; [ $? -eq 2 ] && grep -q "^--transitions: sometimes not in {scaled,fixed}" "$T/err" && ok || bad "--transitions sometimes: $(cat "$T/err")"
 # Progress lines when stderr is not a terminal, only every --progress seconds (none by default
 # for a short render); --max-duration counts the rendered duration (after --rate), before any work.
