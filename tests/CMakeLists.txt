@@ -45,20 +45,24 @@ gtest_discover_tests(test_scores DISCOVERY_TIMEOUT 60)
 
 add_executable(test_synth synth/test_physiology.cpp synth/test_speech.cpp synth/test_speech_praat.cpp synth/test_vowels_praat.cpp synth/test_rate_praat.cpp synth/test_fit.cpp synth/test_vocal_tract.cpp synth/test_integrator_accuracy.cpp synth/test_input_paths.cpp synth/test_stops.cpp synth/SpeechChecks.cpp)
 target_include_directories(test_synth PRIVATE synth)
-target_link_libraries(test_synth PRIVATE glossa_synth glossa_test_support GTest::gtest_main glossa_warnings)
+target_link_libraries(test_synth PRIVATE glossa_plan glossa_check glossa_test_support GTest::gtest_main glossa_warnings)
 target_compile_definitions(test_synth PRIVATE GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_synth DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The shipped tongue model is exactly what the conversion program makes from the reference data.
 add_test(NAME tongue_model_is_reproducible
-         COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/tools/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")
+         COMMAND bash -c "python3 '${CMAKE_SOURCE_DIR}/biomech/data/make_tongue_model.py' '${GLOSSA_SHARED_DIR}/reference' \"$TMPDIR/tongue2d.$$.json\" >/dev/null && cmp \"$TMPDIR/tongue2d.$$.json\" '${CMAKE_SOURCE_DIR}/biomech/data/tongue2d.json'; rc=$?; rm -f \"$TMPDIR/tongue2d.$$.json\"; exit $rc")
 set_tests_properties(tongue_model_is_reproducible PROPERTIES ENVIRONMENT "TMPDIR=/tmp")
 
 # The shipped targets are reproducible from the commands they record: two of the fitted vowels
 # (one with its lips fitted, /i/ with them kept) are refitted and must give their entries again.
 add_test(NAME targets_are_reproducible
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/refit.sh --check --only i,9 ${CMAKE_SOURCE_DIR}/scores/data/targets.toml)
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/scripts/refit.sh --check --only i,9 ${CMAKE_SOURCE_DIR}/scores/data/targets.toml)
 set_tests_properties(targets_are_reproducible PROPERTIES ENVIRONMENT "GLOSSA=$<TARGET_FILE:glossa>")
+
+# The folders are the architecture: every include allowed by docs/architecture.md's table, and no
+# command-line string in the library (tests/jobs/test_layers.py).
+add_test(NAME folders_and_command_lines COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs/test_layers.py ${CMAKE_SOURCE_DIR})
 
 # glossa's own acoustic regression suite, run by `glossa check`.
 add_test(NAME regression_suite COMMAND glossa check ${CMAKE_CURRENT_SOURCE_DIR}/regression/suite.toml)
@@ -102,7 +106,7 @@ if(GLOSSA_BUILD_BENCHMARKS)
   add_executable(probe_nasal_places probes/probe_nasal_places.cpp)
   target_link_libraries(probe_nasal_places PRIVATE glossa_synth glossa_warnings)
   add_executable(probe_plan_stop probes/probe_plan_stop.cpp)
-  target_link_libraries(probe_plan_stop PRIVATE glossa_synth glossa_warnings)
+  target_link_libraries(probe_plan_stop PRIVATE glossa_plan glossa_warnings)
   add_executable(probe_stops probes/probe_stops.cpp)
   target_link_libraries(probe_stops PRIVATE glossa_synth glossa_warnings)
   target_compile_definitions(probe_stops PRIVATE GLOSSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -117,6 +121,10 @@ if(GLOSSA_PYTHON)
   set(python_env "PYTHONPATH=$<TARGET_FILE_DIR:glossa_python>" "GLOSSA_PROGRAM=$<TARGET_FILE:glossa>")
   add_test(NAME python_module COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_python.py)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
+  # One definition per job: the program, Python and batch made from each job's table agree on its
+  # options, checks, messages, outputs and bytes (tests/jobs/test_jobs.py).
+  add_test(NAME jobs_front_ends COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/jobs/test_jobs.py)
+  set_tests_properties(jobs_front_ends PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 900)
   add_test(NAME python_example_kak
            COMMAND bash -c "cd \"$1\" && rm -f kak.png && ${Python_EXECUTABLE} \"$0\" kak.png >kak.out && cat kak.out && grep -qE '^F1 of /a/: [0-9]+ Hz exact, [0-9]+ Hz from the sound$' kak.out && head -c 8 kak.png | od -c | grep -q 'P   N   G'"
                    ${CMAKE_SOURCE_DIR}/tools/examples/kak.py ${CMAKE_CURRENT_BINARY_DIR})

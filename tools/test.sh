@@ -1,24 +1,24 @@
 #!/usr/bin/env bash
-# Installs what is missing, checks the C++ formatting (tools/format.sh --check), builds glossa
-# with its tests and the Python module (made importable: tools/install-python.sh) and runs them
+# Installs what is missing, checks the C++ formatting (tools/scripts/format.sh --check), builds glossa
+# with its tests and the Python module (made importable: tools/scripts/install-python.sh) and runs them
 # all (ctest), then
 #   - one clang++ build with -Werror, instrumented with AddressSanitizer + UndefinedBehaviorSanitizer
 #     and libFuzzer's coverage: the unit tests run in it, and the fuzz targets link libFuzzer;
-#   - every reader's fuzz target replayed deterministically (tools/fuzz.sh --ci: the kept inputs,
+#   - every reader's fuzz target replayed deterministically (tools/scripts/fuzz.sh --ci: the kept inputs,
 #     then a fixed number of mutations from a fixed seed), so a commit always gets the same verdict.
 # GLOSSA_SKIP_SANITIZERS=1 / GLOSSA_SKIP_FUZZ=1 leave a pass out. Each pass prints its time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 lap() { echo "test.sh: $1 done at $(( SECONDS / 60 )) min $(( SECONDS % 60 )) s"; }
-bash tools/install-deps.sh
+bash tools/scripts/install-deps.sh
 lap "install-deps"
-# Every C++ file as clang-format writes it (.clang-format; tools/format.sh rewrites them).
-bash tools/format.sh --check
+# Every C++ file as clang-format writes it (.clang-format; tools/scripts/format.sh rewrites them).
+bash tools/scripts/format.sh --check
 jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGLOSSA_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
 # The Python module importable by /usr/bin/python3 from anywhere (a .pth naming build/).
-bash tools/install-python.sh build
+bash tools/scripts/install-python.sh build
 lap "g++ build"
 (cd build && ctest --output-on-failure -j"$jobs")
 lap "g++ tests"
@@ -42,10 +42,10 @@ if [ "${GLOSSA_SKIP_SANITIZERS:-0}" != 1 ]; then
   (cd build-asan && GLOSSA_CLI_QUICK=1 ctest --output-on-failure -j"$jobs" -E "$long|^batch$|cluster_recipes")
   lap "tests under ASan and UBSan"
 fi
-# Every reader's fuzz target, replayed from its kept inputs and a fixed seed (tools/fuzz.sh --ci;
-# open-ended exploration: tools/fuzz.sh SECONDS, docs/robustness.md).
+# Every reader's fuzz target, replayed from its kept inputs and a fixed seed (tools/scripts/fuzz.sh --ci;
+# open-ended exploration: tools/scripts/fuzz.sh SECONDS, docs/robustness.md).
 if [ "${GLOSSA_SKIP_FUZZ:-0}" != 1 ]; then
-  GLOSSA_FUZZ_BUILD=build-asan bash tools/fuzz.sh --ci
+  GLOSSA_FUZZ_BUILD=build-asan bash tools/scripts/fuzz.sh --ci
   lap "fuzz replay"
 fi
 echo "test.sh: all passes done in $(( SECONDS / 60 )) min $(( SECONDS % 60 )) s"

@@ -83,8 +83,8 @@ TEST(TongueForces, JacobianMatchesFiniteDifferences) {
 // where such points do touch: the first and second derivatives of the curve in its nodes.
 TEST(TongueForces, CurveContactJacobianMatchesFiniteDifferences) {
     ForceSettings curve, nodes;
-    curve.contact_on_curve = true;
-    nodes.contact_on_curve = false;
+    curve.contact.surface = ContactSurface::curve;
+    nodes.contact.surface = ContactSurface::nodes;
     double with_curve = 0, nodes_only = 0;
     expectJacobianMatchesFiniteDifferences(curve, with_curve);
     expectJacobianMatchesFiniteDifferences(nodes, nodes_only);

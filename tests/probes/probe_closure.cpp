@@ -41,7 +41,7 @@ void run(const Variant& v, const std::vector<std::string>& muscles, const std::v
     TongueModel model = readTongueModel(defaultTongueModelPath());
     SimulationSettings settings;
     settings.forces.muscle.saturate = true;
-    settings.forces.contact_on_curve = true;  // contact on the surface the area function reads
+    settings.forces.contact.surface = biomech::ContactSurface::curve;  // contact on the surface the area function reads
     v.apply(model, settings);
     TongueSimulation sim(model, settings);
     MotorCommands c;

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
         else if (a == "--targets")
             table_path = next();
         else if (a == "--contact")
-            s.closure.contact_on_curve = next() == "curve";
+            s.closure.simulation.forces.contact.surface =
+                next() == "curve" ? biomech::ContactSurface::curve : biomech::ContactSurface::nodes;
         else if (a == "--stiffening")
             stiffening = std::atof(next().c_str());
         else if (a == "--stiffening-law")
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
     if (stiffening > 0) s.forces.muscle.max_stiffening = stiffening;
     const auto model = biomech::readTongueModel(biomech::defaultTongueModelPath());
     const auto table = scores::readTargetTable(table_path);
-    const scores::PhonemeTarget& from = scores::startEntry(table, stop, start);
+    const scores::PhonemeTarget& from = scores::startEntry(table, stop, start, "--start");
     if (evaluate_only) {
         const auto e = synth::evaluateStop(stop, from, table, model, s);
         std::printf("violation %.4f, timing error %.3f\n", e.violation, e.timing_error);

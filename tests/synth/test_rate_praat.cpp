@@ -4,7 +4,7 @@
 // towards the schwa (500/1500 Hz) in the F1–F2 plane; /i/'s F1 rises and its F2 falls (towards
 // /e/); the fast vowels are still voiced (periodicity ≥ 0.45, Praat's voicing threshold). The
 // exact formants of the area functions must move the same way. Fails without praat.
-// tools/rate_study.py runs the same experiment over more rates and draws the contours.
+// tools/experiments/rate_study.py runs the same experiment over more rates and draws the contours.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,7 +40,7 @@ VowelAtRate measure(const std::string& name, double rate) {
 
 double distanceToSchwa(const std::array<double, 3>& f) { return std::hypot(f[0] - 500, f[1] - 1500); }
 
-// The reference schwa of tools/rate_study.py: the rest posture sustained, by Praat over its
+// The reference schwa of tools/experiments/rate_study.py: the rest posture sustained, by Praat over its
 // middle half.
 std::array<double, 3> praatSchwa() {
     const scores::Score score = scores::parseScore("0 0.1 _\n0.1 0.6 @\n0.6 0.7 _\nf0 0 120\nf0 0.7 100\n", "schwa");
@@ -53,14 +53,14 @@ std::array<double, 3> praatSchwa() {
 }  // namespace
 
 TEST(RateStudyPraat, FastSpeechReducesTheVowelsWithTheSameTargets) {
-    if (!praatAvailable()) FAIL() << "praat is not installed (tools/install-deps.sh installs it)";
+    if (!praatAvailable()) FAIL() << "praat is not installed (tools/scripts/install-deps.sh installs it)";
     const VowelAtRate a1 = measure("kak", 1), a3 = measure("kak", kFastRate);
     const VowelAtRate i1 = measure("kik", 1), i3 = measure("kik", kFastRate);
     RecordProperty("a_F1_praat", std::to_string(a1.praat[0]) + " -> " + std::to_string(a3.praat[0]));
     RecordProperty("i_F1F2_praat", std::to_string(i1.praat[0]) + "/" + std::to_string(i1.praat[1]) + " -> " +
                                        std::to_string(i3.praat[0]) + "/" + std::to_string(i3.praat[1]));
     for (const VowelAtRate* v : {&a3, &i3}) EXPECT_GE(v->periodicity, 0.45) << "the fast vowel must still be voiced";
-    // /a/: F1 lower, closer to the schwa (how much: tools/rate_study.py, docs/rate-study.md).
+    // /a/: F1 lower, closer to the schwa (how much: tools/experiments/rate_study.py, docs/rate-study.md).
     EXPECT_LT(a3.praat[0], a1.praat[0]) << "/a/ F1 " << a1.praat[0] << " -> " << a3.praat[0] << " Hz";
     EXPECT_LT(distanceToSchwa(a3.praat), distanceToSchwa(a1.praat));
     EXPECT_LT(a3.exact[0], a1.exact[0]);
@@ -80,7 +80,7 @@ TEST(RateStudyPraat, FastSpeechReducesTheVowelsWithTheSameTargets) {
 // ≥ 20 Hz and F2 down ≥ 50 Hz. Not met by the shipped targets (docs/rate-study.md has the
 // measurements): kept to be run by hand, --gtest_also_run_disabled_tests.
 TEST(RateStudyPraat, DISABLED_AtTwiceTheRateTheVowelsReduceAsInTheSeedStudy) {
-    if (!praatAvailable()) FAIL() << "praat is not installed (tools/install-deps.sh installs it)";
+    if (!praatAvailable()) FAIL() << "praat is not installed (tools/scripts/install-deps.sh installs it)";
     const VowelAtRate a1 = measure("kak", 1), a2 = measure("kak", 2), i1 = measure("kik", 1), i2 = measure("kik", 2);
     const std::array<double, 3> schwa = praatSchwa();
     auto bark = [](double f) { return 26.81 * f / (1960 + f) - 0.53; };  // Traunmüller (1990)

@@ -125,7 +125,7 @@ Voicing voicing(const Case& k) {
 // Voicing, by Praat's pitch track: a voiceless stop's voice returns 15–45 ms after its burst (the
 // release; French short-lag VOT, Abdelli-Beruh 2009: /k/ 25–45 ms).
 TEST_P(RunningStops, VoiceOnsetAsFrenchStopsHaveIt) {
-    if (!test::praatAvailable()) GTEST_FAIL() << "praat is not installed (bash tools/install-deps.sh)";
+    if (!test::praatAvailable()) GTEST_FAIL() << "praat is not installed (bash tools/scripts/install-deps.sh)";
     const Case& k = GetParam();
     if (k.c != "k") GTEST_SKIP() << "a voiced stop (DISABLED_VoicedThroughTheClosure)";
     const Voicing v = voicing(k);
@@ -147,7 +147,7 @@ TEST_P(RunningStops, VoiceOnsetAsFrenchStopsHaveIt) {
 // while speakers sustain it by enlarging the cavity actively (Westbury 1983), which glossa does
 // not model. Run with --gtest_also_run_disabled_tests.
 TEST_P(RunningStops, DISABLED_VoicedThroughTheClosure) {
-    if (!test::praatAvailable()) GTEST_FAIL() << "praat is not installed (bash tools/install-deps.sh)";
+    if (!test::praatAvailable()) GTEST_FAIL() << "praat is not installed (bash tools/scripts/install-deps.sh)";
     const Case& k = GetParam();
     if (k.c != "g") GTEST_SKIP() << "a voiceless stop (VoiceOnsetAsFrenchStopsHaveIt)";
     const Voicing v = voicing(k);

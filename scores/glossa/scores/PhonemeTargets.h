@@ -58,9 +58,11 @@ TargetTable parseTargetTable(const std::string& text, const std::string& name);
 // 1 ms: what `glossa fit` writes, and what parseTargetTable reads back to the same target.
 std::string formatTargetEntry(const std::string& phoneme, const PhonemeTarget& target);
 
-// The entry a fit starts from (`glossa fit --start`): `start` in any spelling, or the phoneme's
-// own when `start` is empty; an InputError naming the table when it has none.
-const PhonemeTarget& startEntry(const TargetTable& table, const std::string& phoneme, const std::string& start);
+// The entry a fit starts from: `start` in any spelling, or the phoneme's own when `start` is
+// empty; an InputError naming `start_option` (the setting that gave it, "--start") when `start`
+// is no phoneme, naming the table when it has no such entry.
+const PhonemeTarget& startEntry(const TargetTable& table, const std::string& phoneme, const std::string& start,
+                                const std::string& start_option);
 
 // A fit's start written out, so that the fit's recorded command reproduces it without the table
 // it came from (`glossa fit --start-lambda`, `--start-lips`, `--start-timing`): λ offsets as
