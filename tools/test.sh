@@ -22,11 +22,15 @@ bash tools/scripts/install-python.sh build
 lap "g++ build"
 (cd build && ctest --output-on-failure -j"$jobs")
 lap "g++ tests"
-# The long simulations (muscles, the integrator against a tight run, fits, Praat comparisons of
-# renders, the regression suite) are compiler-independent physics already checked above; the
-# sanitizer pass leaves them out — and the refit of shipped targets, which reproduces an entry
-# with the g++ build that made it (another compiler's rounding ends a fit elsewhere).
+# The long simulations (muscles, the integrator against a tight run, the modes at every posture,
+# fits, the stops in running speech, Praat comparisons of renders, the regression suite) are
+# compiler-independent physics already checked above; the sanitizer pass leaves them out — the
+# code they run is run under the sanitizers by shorter tests (one /kVk/ example with its
+# closures, the voiced stop, the renders' bit-identity, the Jacobians) — and the refit of
+# shipped targets, which reproduces an entry with the g++ build that made it (another compiler's
+# rounding ends a fit elsewhere).
 long="PraatAgreement|TongueMuscles|TongueIntegrator|AgainstPraat|KnownVowels|VowelFit|KvkPraat|FrenchVowels|RateStudyPraat|regression_suite|MuscleForces|targets_are_reproducible"
+long="$long|ClosureFit|VelarClosure|RunningStops|KvkExample.*(kik|kuk)|TongueSimulation.DefaultTolerance|TongueModes.SpeechBand"
 # One clang++ build, warnings as errors, with AddressSanitizer, UndefinedBehaviorSanitizer and
 # libFuzzer's coverage (GLOSSA_FUZZ): the clang++ build, the sanitizer tests and the fuzz targets
 # in one (three builds' worth of checking for the price of one).
