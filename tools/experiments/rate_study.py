@@ -16,7 +16,7 @@ the F1–F2 plane in Bark (Traunmüller 1990), the dorsum's vertical excursion o
 (TD, max − min), every muscle's peak force (N), and per /k/ (k1 before the vowel, k2 after it)
 the narrowest section reached in its segment (cm², from the area functions), how long the tract
 is occluded in it (narrowest section < 0.001 cm², the waveguide's occlusion; ms) and the peak
-contact force (N) — and OUT/rate_study.svg (and .png): the
+contact force (N) — the same as a Markdown table in OUT/rate_study.md — and OUT/rate_study.svg (and .png): the
 mid-sagittal contours at the vowel's midpoint and the TD trajectories among the palate and
 pharynx walls, normal against fast, like the seed's Figure 6 (needs Debian's
 python3-matplotlib; the CSV is written without it). Standard library otherwise.
@@ -198,8 +198,31 @@ def main():
                    + [f"peak_{c}" for c in muscles + ["contact_n"]]
                    + [f"k{i}_{q}" for i in (1, 2) for q in ("narrowest_cm2", "occluded_ms", "peak_contact_n")])
         w.writerows(table)
+    write_markdown(os.path.join(a.out, "rate_study.md"), path, schwa)
     figure(results, a.out)
     print(open(path).read(), end="")
+
+
+def write_markdown(md, path, schwa):
+    """OUT/rate_study.md: the CSV as a table for docs/results.md (tools/scripts/results.sh), each
+    score's change against its first rate beside the value."""
+    rows = list(csv.DictReader(line for line in open(path) if not line.startswith("#")))
+    def change(r, first, key, fmt):
+        v, v0 = float(r[key]), float(first[key])
+        return fmt.format(v) if r is first else fmt.format(v) + f" ({v - v0:+.0f})"
+    with open(md, "w") as fh:
+        if schwa: fh.write(f"Schwa (sustained rest posture, Praat): {schwa[0]:.0f} / {schwa[1]:.0f} Hz.\n\n")
+        fh.write("| score | rate | vowel (ms) | F1, F2 Praat (Hz, change) | distance to schwa (Bark, change) | F1, F2 exact (Hz) "
+                 "| TD excursion (mm) | /k/ before: occluded (ms), peak contact (N) | /k/ after | peak STY, GGP, HG (N) |\n")
+        fh.write("|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            first = next(q for q in rows if q["score"] == r["score"])
+            d, d0 = float(r["bark_distance_to_schwa"]), float(first["bark_distance_to_schwa"])
+            dist = f"{d:.3f}" if r is first else f"{d:.3f} ({100 * (d - d0) / d0:+.0f} %)"
+            fh.write(f"| {r['score']} | {float(r['rate']):g} | {r['vowel_ms']} | {change(r, first, 'F1_praat_hz', '{:.0f}')}, "
+                     f"{change(r, first, 'F2_praat_hz', '{:.0f}')} | {dist} | {r['F1_area_hz']}, {r['F2_area_hz']} "
+                     f"| {r['TD_excursion_mm']} | {r['k1_occluded_ms']}, {r['k1_peak_contact_n']} "
+                     f"| {r['k2_occluded_ms']}, {r['k2_peak_contact_n']} | {r['peak_STY_n']}, {r['peak_GGP_n']}, {r['peak_HG_n']} |\n")
 
 
 main()

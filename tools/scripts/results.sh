@@ -88,6 +88,22 @@ gtest_rows() {  # binary filter
   awk -F, 'NR == 1 { printf "| variant | muscles | gap (mm) | narrowest (cm²) at (x, y mm) | contact (N) | drift (mm) |\n|---|---|---|---|---|---|\n"; next }
            { printf "| %s | %s | %s | %s at (%s, %s) | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $NF }' "$T/closure.csv"
   echo
+  echo "## Speaking rate"
+  echo
+  echo "\`tools/experiments/rate_study.py --transitions scaled|fixed\` (docs/rate-study.md): /kak/ and /kik/"
+  echo "with the same targets at each rate; the vowel's formants by Praat over its middle half and their"
+  echo "change against the normal rate, its Bark distance to the schwa, the exact formants of the area"
+  echo "functions, the dorsum's vertical excursion, each /k/'s occluded time in its segment and peak"
+  echo "contact, the peak forces."
+  echo
+  for tr in scaled fixed; do
+    echo "### \`--transitions $tr\`"
+    echo
+    python3 tools/experiments/rate_study.py --glossa "$B/tools/glossa" --rates 1,1.5,2,3 \
+      --transitions $tr --out "$T/rate_$tr" >/dev/null 2>"$T/rate_$tr.err" || { cat "$T/rate_$tr.err" >&2; exit 1; }
+    cat "$T/rate_$tr/rate_study.md"
+    echo
+  done
   echo "## Speed"
   echo
   echo "Google Benchmark, Release build. CPU time is the process's own (steadier on a shared machine"
