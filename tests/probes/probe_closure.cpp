@@ -10,7 +10,8 @@
 //   variant,muscles,gap_mm,min_area_cm2,place_x_mm,place_y_mm,contact_n,penetration_mm,<muscle>_n…,hyoid_n,drift_mm
 // gap_mm: the smallest distance from a tongue-surface node to the palate–velum wall (negative:
 // in contact); min_area_cm2: the narrowest section of the area function (0: occluded);
-// drift_mm: how far the surface still moved over the last 0.1 s (≈ 0 at rest).
+// drift_mm: how far the surface still moved over the last 0.1 s (≈ 0 at rest). A hold the
+// integrator cannot carry on gives the row variant,muscles,failed,<the error, which names time and place>.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "glossa/InputError.h"
 #include "glossa/biomech/Polyline.h"
 #include "glossa/biomech/TongueSimulation.h"
 #include "glossa/biomech/TongueSurface.h"
@@ -168,8 +170,22 @@ int main(int argc, char** argv) {
     std::printf(
         "variant,muscles,gap_mm,min_area_cm2,place_x_mm,place_y_mm,contact_n,penetration_mm,forces_n...,hyoid_n,drift_"
         "mm,moved_after_350ms_mm\n");
+    // A hold that the integrator cannot carry on (IDA's step at its minimum) is a measurement too:
+    // its row says where it stopped instead of the posture, and the other variants still run.
+    const auto hold = [](const Variant& v, const std::vector<std::string>& muscles, const std::vector<double>& lambda) {
+        try {
+            run(v, muscles, lambda);
+        } catch (const SimulationError& e) {
+            std::string names;
+            for (const auto& m : muscles) names += (names.empty() ? "" : "+") + m;
+            std::string what = e.what();
+            std::replace(what.begin(), what.end(), ',', ';');
+            std::printf("%s,%s,failed,%s\n", v.name.c_str(), names.c_str(), what.c_str());
+            std::fflush(stdout);
+        }
+    };
     for (const auto& v : variants) {
-        run(v, {"STY", "GGP"}, {-0.100, -0.100});
-        run(v, {"STY"}, {-0.100});
+        hold(v, {"STY", "GGP"}, {-0.100, -0.100});
+        hold(v, {"STY"}, {-0.100});
     }
 }

@@ -86,6 +86,8 @@ gtest_rows() {  # binary filter
   echo
   "$B/tests/probe_closure" >"$T/closure.csv"
   awk -F, 'NR == 1 { printf "| variant | muscles | gap (mm) | narrowest (cm²) at (x, y mm) | contact (N) | drift (mm) |\n|---|---|---|---|---|---|\n"; next }
+           $3 == "failed" { sub(/^the tongue simulation failed at /, "", $4); sub(/: IDA.*$/, "", $4)
+                            printf "| %s | %s | the integrator stopped at %s (IDA: step at its minimum) | | | |\n", $1, $2, $4; next }
            { printf "| %s | %s | %s | %s at (%s, %s) | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $NF }' "$T/closure.csv"
   echo
   echo "## Speaking rate"
