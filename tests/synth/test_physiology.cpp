@@ -1,8 +1,9 @@
 // The tongue's physiology: damping near or above critical over the 1–20 Hz band of speech
 // movements at rest and at the held vowel and /k/ postures (Payan & Perrier 1997; Buchaillard
 // et al. 2009), the planned /k/'s held closure on the velum (contact 0.5–5 N, penetration
-// ≤ 0.5 mm, every muscle within its maximal force), and muscle forces within their maxima in
-// the rendered /kVk/ examples.
+// ≤ 0.5 mm, every muscle within its maximal force), the closure fit's and the stop plan's choice
+// of a candidate that meets the constraints, and muscle forces within their maxima in the
+// rendered /kVk/ examples.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "glossa/scores/PhonemeTargets.h"
 #include "glossa/scores/Score.h"
 #include "glossa/synth/Closure_to_Targets.h"
+#include "glossa/synth/Utterances_to_StopTarget.h"
 #include "glossa/synth/VocalTract.h"
 
 using namespace glossa;
@@ -139,4 +141,36 @@ TEST(ClosureFit, ReturnsAFeasibleCandidateWhenThePenaltyIsTooWeakToHoldTheConstr
     EXPECT_TRUE(r.closure.occluded);
     EXPECT_GE(r.closure.contact_force_n, s.contact_min_n);
     EXPECT_LE(r.closure.contact_force_n, s.contact_max_n);
+}
+
+// The stop planned on utterances keeps the same rule: whatever BOBYQA's penalised cost prefers,
+// a candidate that meets every constraint is returned when one was met. Planned on /iki/ only,
+// where the shipped /k/ meets them all (targets.toml), from the shipped /k/, with a penalty too
+// weak to hold the constraints; a few evaluations, so that BOBYQA's first steps (±10 mm of λ,
+// ±10 ms of lead) are the candidates, and the start the only one known to close.
+TEST(StopPlan, ReturnsACandidateThatMeetsEveryConstraintWhenThePenaltyIsTooWeakToHoldThem) {
+    synth::StopPlanSettings s;
+    s.contexts = {"i"};
+    s.closure.penalty_weight = 1e-6;
+    s.closure.max_evaluations = 3;
+    const synth::StopPlan p = synth::planStop("k", table().at("k"), table(), model(), s);
+    EXPECT_LE(p.evaluations, s.closure.max_evaluations);
+    EXPECT_EQ(p.violation, 0.0);
+    ASSERT_EQ(p.closures.size(), 1u);
+    const synth::StopClosure& c = p.closures.front();
+    std::printf(
+        "plan: cost %.4f, effort %.4f, %d evaluations; /iki/ occluded %.0f %%, onset %+.1f ms, release %+.1f ms, "
+        "contact %.2f/%.2f N\n",
+        p.cost, p.effort, p.evaluations, 100 * c.occludedFraction(), 1e3 * (c.onset_s - c.start_s),
+        1e3 * (c.release_s - c.end_s), c.median_contact_n, c.peak_contact_n);
+    EXPECT_TRUE(c.occluded);
+    EXPECT_GE(c.occludedFraction(), s.min_occluded_fraction);
+    EXPECT_GE(c.median_contact_n, s.closure.contact_min_n);
+    EXPECT_LE(c.peak_contact_n, s.closure.contact_max_n);
+    // The plan reports what its own target does: evaluated again, the same closure.
+    const synth::StopCandidate again = synth::evaluateStop("k", p.target, table(), model(), s);
+    ASSERT_EQ(again.closures.size(), 1u);
+    EXPECT_EQ(again.violation, p.violation);
+    EXPECT_EQ(again.closures.front().occluded_s, c.occluded_s);
+    EXPECT_EQ(again.closures.front().median_contact_n, c.median_contact_n);
 }
