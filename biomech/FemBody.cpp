@@ -207,7 +207,8 @@ bool FemBody::element(int e, const Vector& x, Vector& f, const ElementPass& pass
         Tangent amat = damped ? materialPart(st.A, F, st.P) : Tangent::Zero();
         if (!volumetric && !fibre_shear_.empty())
             for (const FibreShear& fs : fibre_shear_[e]) {
-                const StressTangent a = fibreShear(F, fs.direction, fs.shear_pa, needs_tangent);
+                // Its tangent only for the stiffness matrix: its damping is the modulus at rest below.
+                const StressTangent a = fibreShear(F, fs.direction, fs.shear_pa, pass.tangent != nullptr);
                 st.P += a.P;
                 st.A += a.A;
                 st.energy += a.energy;
