@@ -58,16 +58,30 @@ bool normalFoot(const Eigen::Vector2d& a, const Eigen::Vector2d& d, const Eigen:
     return found;
 }
 
+// Segments farther from p than 10 mm are not searched (the squared radius, m²; and 1 % more than
+// the radius, by which the runs' boxes are widened so that rounding cannot exclude a segment the
+// distance test would keep).
+constexpr double kSearchRadius2_m2 = 1e-4, kBoxMargin_m = 0.0101;
+
 // vn: the wall's vertex pseudo-normals (the mean of the two segments' normals, one at an end).
 bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const std::vector<Eigen::Vector2d>& vn,
-                     const Eigen::Vector2d& p, Penetration& pen) {
-    // The foot nearest p among the segments near it (within 10 mm of their nearest point).
+                     const std::vector<std::array<double, 4>>& run_boxes, size_t run, const Eigen::Vector2d& p,
+                     Penetration& pen) {
+    // The foot nearest p among the segments near it (within 10 mm of their nearest point); runs of
+    // segments whose widened box excludes p are skipped (none of their segments is that near).
     size_t seg = 0;
     double tpar = 0, best = 1e18;
     for (size_t i = 0; i + 1 < w.size(); ++i) {
+        if (i % run == 0) {
+            const auto& b = run_boxes[i / run];
+            if (p.x() < b[0] || p.x() > b[1] || p.y() < b[2] || p.y() > b[3]) {
+                i += run - 1;
+                continue;
+            }
+        }
         const Eigen::Vector2d d = w[i + 1] - w[i], a = p - w[i];
         const double tn = std::clamp(a.dot(d) / d.squaredNorm(), 0.0, 1.0);
-        if ((a - tn * d).squaredNorm() > 1e-4) continue;
+        if ((a - tn * d).squaredNorm() > kSearchRadius2_m2) continue;
         double t;
         if (!normalFoot(a, d, vn[i], vn[i + 1] - vn[i], t)) continue;
         if ((a - t * d).squaredNorm() < best) {
@@ -76,7 +90,7 @@ bool wallPenetration(const std::vector<Eigen::Vector2d>& w, const std::vector<Ei
             tpar = t;
         }
     }
-    if (best >= 1e-4) return false;  // no foot within 10 mm
+    if (best >= kSearchRadius2_m2) return false;  // no foot within 10 mm
     if ((tpar <= 0 && seg == 0) || (tpar >= 1 && seg + 2 == w.size())) return false;
     const Eigen::Vector2d n0 = vn[seg], dn = vn[seg + 1] - n0;
     const Eigen::Vector2d m = n0 + tpar * dn;
@@ -177,7 +191,7 @@ WallContact::WallContact(const TongueModel& model, const ContactLaw& law) : mode
             const Eigen::Vector2d d = w[i + 1] - w[i];
             return Eigen::Vector2d(-d.y(), d.x()).normalized();
         };
-        WallShape g{&w, {}};
+        WallShape g{&w, {}, {}};
         for (size_t v = 0; v < w.size(); ++v) {
             if (v == 0)
                 g.vertex_normals.push_back(segNormal(0));
@@ -185,6 +199,17 @@ WallContact::WallContact(const TongueModel& model, const ContactLaw& law) : mode
                 g.vertex_normals.push_back(segNormal(v - 1));
             else
                 g.vertex_normals.push_back((segNormal(v - 1) + segNormal(v)).normalized());
+        }
+        const double r = kBoxMargin_m;
+        for (size_t i = 0; i + 1 < w.size(); i += WallShape::kRun) {
+            std::array<double, 4> b{w[i].x(), w[i].x(), w[i].y(), w[i].y()};
+            for (size_t v = i + 1; v <= std::min(i + WallShape::kRun, w.size() - 1); ++v) {
+                b[0] = std::min(b[0], w[v].x());
+                b[1] = std::max(b[1], w[v].x());
+                b[2] = std::min(b[2], w[v].y());
+                b[3] = std::max(b[3], w[v].y());
+            }
+            g.run_boxes.push_back({b[0] - r, b[1] + r, b[2] - r, b[3] + r});
         }
         walls_.push_back(std::move(g));
     }
@@ -238,7 +263,9 @@ void WallContact::addNodes(const Vector& x, const Vector& v, Vector& f, SparseMa
     for (size_t w = 0; w < walls_.size(); ++w)
         for (int node : nodes_) {
             Penetration pen;
-            if (!wallPenetration(*walls_[w].points, walls_[w].vertex_normals, x.segment<2>(2 * node), pen)) continue;
+            if (!wallPenetration(*walls_[w].points, walls_[w].vertex_normals, walls_[w].run_boxes, WallShape::kRun,
+                                 x.segment<2>(2 * node), pen))
+                continue;
             const PointForce pf = pointForce(law_, pen, v.segment<2>(2 * node));
             f.segment<2>(2 * node) += pf.f;
             if (dfdx) {
@@ -267,7 +294,9 @@ void WallContact::addCurve(const Vector& x, const Vector& v, Vector& f, SparseMa
             Eigen::Matrix<double, 8, 1> ve = Eigen::Matrix<double, 8, 1>::Zero();
             for (size_t w = 0; w < walls_.size(); ++w) {
                 Penetration pen;
-                if (!wallPenetration(*walls_[w].points, walls_[w].vertex_normals, p, pen)) continue;
+                if (!wallPenetration(*walls_[w].points, walls_[w].vertex_normals, walls_[w].run_boxes, WallShape::kRun,
+                                     p, pen))
+                    continue;
                 if (!c) {
                     c = differentiate(e.nodes, x, k);
                     for (int a = 0; a < 8; ++a)

@@ -48,6 +48,10 @@ private:
     struct WallShape {  // a model wall and its vertex pseudo-normals (fixed: computed once)
         const std::vector<Eigen::Vector2d>* points;
         std::vector<Eigen::Vector2d> vertex_normals;
+        // Per run of kRun segments, their bounding box widened by the search radius (x₀, x₁, y₀, y₁):
+        // a point outside it is beyond the radius of all of them.
+        static constexpr size_t kRun = 8;
+        std::vector<std::array<double, 4>> run_boxes;
     };
     struct Edge {
         std::array<int, 4> nodes;  // control nodes, −1 where mirrored (an open end)
