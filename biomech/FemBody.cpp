@@ -138,10 +138,10 @@ void FemBody::setVolumetricStiffening(const std::vector<double>& factor) {
     volumetric_stiffening_ = factor;
 }
 
-void FemBody::setFibreShear(const std::vector<std::vector<FibreShear>>& per_element) {
+void FemBody::swapFibreShear(std::vector<std::vector<FibreShear>>& per_element) {
     if (static_cast<int>(per_element.size()) != mesh_.elementCount())
         throw std::invalid_argument("one list of fibre shears per element");
-    fibre_shear_ = per_element;
+    fibre_shear_.swap(per_element);
 }
 
 namespace {

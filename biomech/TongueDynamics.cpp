@@ -138,7 +138,8 @@ void TongueDynamics::stepAccepted(const Vector& x, const Vector& v, const std::v
 void TongueDynamics::setStiffening(const std::vector<double>& tension) {
     stiffening_ = forces_.stiffening(tension);
     if (forces_.settings().muscle.stiffening == MuscleLaw::Stiffening::fibre_shear) {
-        body_.setFibreShear(forces_.fibreShear(tension));
+        forces_.fibreShear(tension, fibre_shear_);
+        body_.swapFibreShear(fibre_shear_);
         body_.setVolumetricStiffening(stiffening_);  // incompressible however stiff its shear
     } else {
         body_.setStiffening(stiffening_);

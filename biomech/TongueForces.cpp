@@ -361,9 +361,11 @@ std::vector<double> TongueForces::stiffening(const std::vector<double>& tension_
 
 // Each covering muscle stiffens the shear along its own fibres in proportion to its activation:
 // the along-fibre shear modulus 2·C10 at rest becomes 2·C10·(1 + (max − 1)·a).
-std::vector<std::vector<FemBody::FibreShear>> TongueForces::fibreShear(const std::vector<double>& tension_n) const {
-    std::vector<std::vector<FemBody::FibreShear>> out(model_.mesh.elementCount());
-    if (s_.muscle.stiffening != MuscleLaw::Stiffening::fibre_shear) return out;
+void TongueForces::fibreShear(const std::vector<double>& tension_n,
+                              std::vector<std::vector<FemBody::FibreShear>>& out) const {
+    out.resize(model_.mesh.elementCount());
+    for (auto& list : out) list.clear();
+    if (s_.muscle.stiffening != MuscleLaw::Stiffening::fibre_shear) return;
     const double c10 =
         model_.material.law == Material::Law::yeoh ? model_.material.c10_pa : 0.5 * model_.material.shear_pa();
     for (size_t m = 0; m < names_.size(); ++m) {
@@ -373,7 +375,6 @@ std::vector<std::vector<FemBody::FibreShear>> TongueForces::fibreShear(const std
             out[muscle_elements_[m][k]].push_back(
                 {fibre_direction_[m][k], (s_.muscle.max_stiffening - 1) * activation * c10});
     }
-    return out;
 }
 
 TongueForces::Report TongueForces::report(const Vector& x, const Vector& v,

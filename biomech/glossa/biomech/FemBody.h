@@ -40,7 +40,9 @@ public:
         Eigen::Vector2d direction;  // unit, in the rest configuration
         double shear_pa = 0;        // G
     };
-    void setFibreShear(const std::vector<std::vector<FibreShear>>& per_element);
+    // Takes the lists and hands back the previous ones in per_element (their storage reused: the
+    // integrator sets them at every accepted step).
+    void swapFibreShear(std::vector<std::vector<FibreShear>>& per_element);
     // Per-element factor of the bulk modulus alone (else the stiffening factor's): with the
     // fibre shear, the bulk modulus must follow the stiffest shear modulus, or a stiffened
     // element would no longer be quasi-incompressible (κ ≈ 50·μ at ν = 0.49).

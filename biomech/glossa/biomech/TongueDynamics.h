@@ -108,6 +108,7 @@ private:
     std::vector<bool> fixed_;
     std::vector<int> free_dofs_, free_index_;  // free k ↔ dof; dof → free index or −1
     std::vector<double> stiffening_;
+    std::vector<std::vector<FemBody::FibreShear>> fibre_shear_;  // the lists the body held before (storage reused)
     // The bordered Newton matrix and where each joint-pattern entry (−1: a fixed dof), each free
     // dof's mass and each fibre's border (per fibre dof, −1 if fixed) land in its values.
     struct FiberSlots {

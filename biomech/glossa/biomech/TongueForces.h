@@ -102,8 +102,9 @@ public:
     // (FemBody::setVolumetricStiffening), which must exceed the stiffened shears they add.
     std::vector<double> stiffening(const std::vector<double>& tension_n) const;
     // The fibre-shear stiffening of each element for the muscle tensions: per covering active
-    // muscle its fibres' direction and G = (max_stiffening − 1)·a·C10 (with fibre_shear; else none).
-    std::vector<std::vector<FemBody::FibreShear>> fibreShear(const std::vector<double>& tension_n) const;
+    // muscle its fibres' direction and G = (max_stiffening − 1)·a·C10 (with fibre_shear; else none),
+    // into `out`, one list per element (refilled in place, so that their storage is reused).
+    void fibreShear(const std::vector<double>& tension_n, std::vector<std::vector<FemBody::FibreShear>>& out) const;
     // Per muscle, per element of muscle_elements: its fibres' mean direction there, at rest.
     const std::vector<std::vector<Eigen::Vector2d>>& fibreDirections() const { return fibre_direction_; }
     // Contact and muscle forces at (x, v), for frames and reports.
