@@ -134,8 +134,10 @@ std::array<double, 3> praatMedians(const std::string& wav, double t0, double t1,
 
 std::vector<double> praatVoicedFrames(const std::string& wav) {
     const std::string out = wav + ".pitch.csv";
-    const std::string cmd = "praat --no-pref-files --run '" + std::string(GLOSSA_TEST_SUPPORT_DIR) +
-                            "/praat_pitch.praat' '" + wav + "' '" + out + "' >/dev/null 2>&1";
+    // The program praatAvailable() and measure.sh find: praat_nogui, else praat.
+    const std::string cmd = "\"$(command -v praat_nogui || command -v praat)\" --no-pref-files --run '" +
+                            std::string(GLOSSA_TEST_SUPPORT_DIR) + "/praat_pitch.praat' '" + wav + "' '" + out +
+                            "' >/dev/null 2>&1";
     std::vector<double> t;
     if (std::system(cmd.c_str()) != 0) return t;
     std::ifstream in(out);
