@@ -35,6 +35,13 @@ struct Variant {
     std::function<void(TongueModel&, SimulationSettings&)> apply;
 };
 
+// The muscles as a row names them: STY+GGP.
+std::string joined(const std::vector<std::string>& muscles) {
+    std::string names;
+    for (const auto& m : muscles) names += (names.empty() ? "" : "+") + m;
+    return names;
+}
+
 double wallDistance(const std::vector<Eigen::Vector2d>& wall, const Eigen::Vector2d& p) {
     return std::sqrt(nearestOnPolyline(wall, p).distance2);
 }
@@ -71,9 +78,7 @@ void run(const Variant& v, const std::vector<std::string>& muscles, const std::v
         std::min_element(cuts.begin(), cuts.end(), [](const auto& a, const auto& b) { return a.area_m2 < b.area_m2; });
     double hyoid = 0;
     for (int n : model.hyoid_nodes) hyoid += model.hyoid_stiffness_n_m * (f.x[n] - model.mesh.nodes_m[n]).norm();
-    std::string names;
-    for (const auto& m : muscles) names += (names.empty() ? "" : "+") + m;
-    std::printf("%s,%s,%.2f,%.3f,%.0f,%.0f,%.2f,%.3f", v.name.c_str(), names.c_str(), gap * 1e3, area * 1e4,
+    std::printf("%s,%s,%.2f,%.3f,%.0f,%.0f,%.2f,%.3f", v.name.c_str(), joined(muscles).c_str(), gap * 1e3, area * 1e4,
                 narrowest->outer.x_m * 1e3, narrowest->outer.y_m * 1e3, f.contact_force_n, f.penetration_m * 1e3);
     for (const auto& m : muscles) std::printf(",%.1f", f.muscle_force_n[sim.forces().muscleIndex(m)]);
     std::printf(",%.2f,%.3f,%.3f\n", hyoid, drift * 1e3, left35 * 1e3);
@@ -176,11 +181,9 @@ int main(int argc, char** argv) {
         try {
             run(v, muscles, lambda);
         } catch (const SimulationError& e) {
-            std::string names;
-            for (const auto& m : muscles) names += (names.empty() ? "" : "+") + m;
             std::string what = e.what();
             std::replace(what.begin(), what.end(), ',', ';');
-            std::printf("%s,%s,failed,%s\n", v.name.c_str(), names.c_str(), what.c_str());
+            std::printf("%s,%s,failed,%s\n", v.name.c_str(), joined(muscles).c_str(), what.c_str());
             std::fflush(stdout);
         }
     };
